@@ -1,0 +1,31 @@
+# VTK-free algorithm cores: C++17, CGAL and Eigen only. One folder per algorithm;
+# Common/ holds what several algorithms share.
+add_library(FaithfulCore
+  Common/Parallel.cxx
+  Common/PlaneFit.cxx
+  CenterPoints/CenterPointEstimator.cxx
+  CenterPoints/CenterPointEstimator2.cxx
+  CenterPoints/Pruning.cxx
+  CurveReconstruction/NNCrust.cxx
+  CurveReconstruction/NoisyCurveReconstruction.cxx)
+add_library(Faithful::Core ALIAS FaithfulCore)
+set_target_properties(FaithfulCore PROPERTIES
+  EXPORT_NAME Core
+  OUTPUT_NAME FaithfulCore
+  VERSION "${PROJECT_VERSION}"
+  SOVERSION 0
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(FaithfulCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/faithful/core>")
+target_link_libraries(FaithfulCore
+  PUBLIC Eigen3::Eigen
+  PRIVATE CGAL::CGAL Threads::Threads)
+target_compile_features(FaithfulCore PUBLIC cxx_std_17)
+install(TARGETS FaithfulCore EXPORT FaithfulTargets
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/faithful/core"
+  FILES_MATCHING PATTERN "*.h")

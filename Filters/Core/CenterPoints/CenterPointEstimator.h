@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Point estimation of Poon's thesis (seed 000), shared by curves (chapter 3, D = 2) and
+// surfaces (chapter 5, D = 3). For every noisy sample s the same three neighbourhoods
+// are built:
+//   initial(s)  a ball around s fixed by the number of samples it must hold;
+//   coarse(s)   grown from initial(s) until its radius is at least rho times the width of
+//               the thinnest slab (strip in 2D) that holds the samples inside it;
+//   refined(s)  a thin box (rectangle in 2D, cylinder in 3D) tilted within a small angle
+//               of the slab normal so as to minimise its extent along its axis.
+// The centre of refined(s) is the centre point s*, its axis the estimated normal.
+// Lengths are in units of `FeatureSize` (the theory's minimum local feature size).
+#pragma once
+
+#include "Common/Geometry.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace faithful
+{
+struct CenterPointParameters
+{
+  /// The length unit of the theory (minimum local feature size), in input units. > 0.
+  double FeatureSize = 1.0;
+  /// initial(s) is sized by the ln^(1+Omega) n (curves) or ln^Omega n (surfaces) nearest
+  /// samples. The thesis only asks Omega > 0.
+  double Omega = 0.5;
+  /// coarse(s) stops growing once radius >= Rho * slab width (thesis: Rho >= 5).
+  double Rho = 5.0;
+  /// Ratio between successive radii while coarse(s) grows (> 1).
+  double CoarseGrowth = 1.25;
+  /// coarse(s) never grows beyond this radius (feature-size units). When the Rho rule is
+  /// not met below it (noise too large for Rho), the radius with the largest
+  /// radius/width ratio seen is used and the centre is flagged as not converged.
+  double MaxCoarseRadius = 1.0;
+  /// refined(s) is searched within this angle (radians) of the slab normal (thesis: pi/10).
+  double MaxTilt = 0.31415926535897931;
+  /// Worker threads (0 = all cores).
+  unsigned Threads = 0;
+};
+
+template <int D>
+struct CenterPoint
+{
+  Vec<D> Center = Vec<D>::Zero();
+  /// Unit axis of refined(s): the estimated normal at the projection of s.
+  Vec<D> Normal = Vec<D>::Zero();
+  double InitialRadius = 0.0;
+  double CoarseRadius = 0.0;
+  /// Width of the minimum-width slab (strip) of the samples in coarse(s).
+  double CoarseWidth = 0.0;
+  /// Width of refined(s) (the pruning key of the thesis).
+  double Width = 0.0;
+  /// Extent of refined(s) along its axis.
+  double Height = 0.0;
+  /// False when coarse(s) reached MaxCoarseRadius without meeting the Rho rule.
+  bool CoarseConverged = true;
+  /// Number of samples inside refined(s).
+  std::uint32_t RefinedCount = 0;
+};
+
+/// Number of samples that define initial(s) for n samples in dimension D.
+std::size_t InitialNeighbourCount(std::size_t n, int dimension, double omega);
+
+/// Centre points of every sample, estimated in parallel. Throws Aborted.
+template <int D>
+std::vector<CenterPoint<D>> EstimateCenterPoints(const PointList<D>& samples,
+  const CenterPointParameters& parameters, const ProgressCallback& progress = nullptr,
+  double progressBegin = 0.0, double progressEnd = 1.0);
+
+extern template std::vector<CenterPoint<2>> EstimateCenterPoints<2>(const PointList<2>&,
+  const CenterPointParameters&, const ProgressCallback&, double, double);
+} // namespace faithful

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The dimension-independent part of point estimation: initial and coarse neighbourhoods
+// and the parallel loop. Included only by the per-dimension translation units
+// (CenterPointEstimator2.cxx, ...), which provide the geometry that differs with D:
+//   InitialRadius<D>        radius of initial(s) from the k-nearest radius;
+//   MinimumWidthSlab<D>     thinnest slab holding a point set;
+//   RefineNeighbourhood<D>  refined(s) and its centre.
+#pragma once
+
+#include "CenterPoints/CenterPointEstimator.h"
+#include "Common/KdTree.h"
+#include "Common/Parallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace faithful
+{
+namespace detail
+{
+template <int D>
+struct Slab
+{
+  double Width = 0.0;
+  Vec<D> Normal = Vec<D>::Zero();
+  bool Valid = false; // false when the points do not span a line (all coincide)
+};
+
+/// All lengths in feature-size units, points relative to the sample s.
+template <int D>
+double InitialRadius(double nearestRadius, const CenterPointParameters& parameters);
+template <int D>
+Slab<D> MinimumWidthSlab(const PointList<D>& localPoints);
+template <int D>
+void RefineNeighbourhood(const PointList<D>& localPoints, const CenterPointParameters& parameters,
+  CenterPoint<D>& point);
+
+/// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
+/// result in feature-size units relative to s.
+template <int D>
+void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t s,
+  std::size_t initialCount, const CenterPointParameters& parameters, CenterPoint<D>& point)
+{
+  thread_local std::vector<std::uint32_t> ids;
+  thread_local std::vector<double> squaredDistances;
+  thread_local PointList<D> local;
+  const double unit = parameters.FeatureSize;
+  const Vec<D>& origin = samples[s];
+  auto gather = [&](double radius) {
+    tree.WithinRadius(origin, radius * unit, ids);
+    local.resize(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i)
+    {
+      local[i] = (samples[ids[i]] - origin) / unit;
+    }
+  };
+
+  tree.Nearest(origin, initialCount, ids, squaredDistances);
+  const double nearest = std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back()) / unit;
+  point.InitialRadius = InitialRadius<D>(nearest, parameters);
+
+  double radius = std::max(point.InitialRadius, nearest);
+  const double maxRadius = std::max(parameters.MaxCoarseRadius, radius);
+  double bestRatio = -1.0;
+  double bestRadius = radius;
+  Slab<D> bestSlab;
+  point.CoarseConverged = false;
+  for (;;)
+  {
+    gather(radius);
+    const Slab<D> slab = MinimumWidthSlab<D>(local);
+    if (slab.Valid)
+    {
+      const double ratio = slab.Width > 0.0 ? radius / slab.Width : std::numeric_limits<double>::infinity();
+      if (ratio > bestRatio)
+      {
+        bestRatio = ratio;
+        bestRadius = radius;
+        bestSlab = slab;
+      }
+      if (ratio >= parameters.Rho)
+      {
+        point.CoarseConverged = true;
+        break;
+      }
+    }
+    if (radius >= maxRadius)
+    {
+      break;
+    }
+    radius = std::min(radius * parameters.CoarseGrowth, maxRadius);
+  }
+  if (!point.CoarseConverged && bestRadius != radius)
+  {
+    gather(bestRadius);
+  }
+  point.CoarseRadius = bestRadius;
+  point.CoarseWidth = bestSlab.Width;
+  point.Normal = bestSlab.Normal;
+  if (!bestSlab.Valid)
+  {
+    // Every sample in reach coincides with s: the centre is s, no direction is known.
+    point.Center = Vec<D>::Zero();
+    point.Width = 0.0;
+    point.Height = 0.0;
+    point.RefinedCount = static_cast<std::uint32_t>(local.size());
+    return;
+  }
+  RefineNeighbourhood<D>(local, parameters, point);
+}
+
+template <int D>
+std::vector<CenterPoint<D>> Estimate(const PointList<D>& samples,
+  const CenterPointParameters& parameters, const ProgressCallback& progress, double progressBegin,
+  double progressEnd)
+{
+  std::vector<CenterPoint<D>> result(samples.size());
+  if (samples.empty())
+  {
+    return result;
+  }
+  const KdTree<D> tree(samples);
+  const std::size_t initialCount =
+    std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega));
+  const double unit = parameters.FeatureSize;
+  ParallelFor(
+    samples.size(),
+    [&](std::size_t s) {
+      CenterPoint<D>& point = result[s];
+      EstimateOne<D>(tree, samples, s, initialCount, parameters, point);
+      // Back to input units.
+      point.Center = samples[s] + unit * point.Center;
+      point.InitialRadius *= unit;
+      point.CoarseRadius *= unit;
+      point.CoarseWidth *= unit;
+      point.Width *= unit;
+      point.Height *= unit;
+    },
+    progress, progressBegin, progressEnd, parameters.Threads);
+  return result;
+}
+} // namespace detail
+
+template <int D>
+std::vector<CenterPoint<D>> EstimateCenterPoints(const PointList<D>& samples,
+  const CenterPointParameters& parameters, const ProgressCallback& progress, double progressBegin,
+  double progressEnd)
+{
+  return detail::Estimate<D>(samples, parameters, progress, progressBegin, progressEnd);
+}
+} // namespace faithful

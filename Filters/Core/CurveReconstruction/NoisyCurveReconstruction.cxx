@@ -1,0 +1,271 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "CurveReconstruction/NoisyCurveReconstruction.h"
+
+#include "Common/KdTree.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace faithful
+{
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// Inserts every unselected centre along the output edge that its owner (the selected
+/// centre that deleted it) shares with the centre's side of the curve.
+std::vector<Polyline> Densify(const std::vector<CenterPoint<2>>& centers,
+  const PruningResult& pruning, const std::vector<Polyline>& curves)
+{
+  constexpr std::uint32_t none = ~std::uint32_t(0);
+  // Where each selected centre sits: (curve, position).
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> place(centers.size(), { none, none });
+  for (std::uint32_t c = 0; c < curves.size(); ++c)
+  {
+    for (std::uint32_t k = 0; k < curves[c].Ids.size(); ++k)
+    {
+      place[curves[c].Ids[k]] = { c, k };
+    }
+  }
+  // Insertions per edge (curve, edge start position): (parameter, centre id).
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<double, std::uint32_t>>>
+    inserted;
+  for (std::uint32_t u = 0; u < centers.size(); ++u)
+  {
+    const std::uint32_t owner = pruning.Owner[u];
+    if (owner == u || owner == none || place[owner].first == none)
+    {
+      continue;
+    }
+    const auto [c, k] = place[owner];
+    const Polyline& line = curves[c];
+    const std::uint32_t m = static_cast<std::uint32_t>(line.Ids.size());
+    if (m < 2)
+    {
+      continue;
+    }
+    double bestDistance = std::numeric_limits<double>::infinity();
+    double bestT = 0.0;
+    std::uint32_t bestEdge = none;
+    // The two edges at the owner: (k-1, k) and (k, k+1).
+    for (int side = -1; side <= 0; ++side)
+    {
+      std::int64_t start = static_cast<std::int64_t>(k) + side;
+      if (line.Closed)
+      {
+        start = (start + m) % m;
+      }
+      else if (start < 0 || start + 1 >= m)
+      {
+        continue;
+      }
+      const Vec2& a = centers[line.Ids[start]].Center;
+      const Vec2& b = centers[line.Ids[(start + 1) % m]].Center;
+      const Vec2 ab = b - a;
+      const double length2 = ab.squaredNorm();
+      if (length2 == 0.0)
+      {
+        continue;
+      }
+      const double t = (centers[u].Center - a).dot(ab) / length2;
+      const double distance = (a + std::clamp(t, 0.0, 1.0) * ab - centers[u].Center).norm();
+      if (distance < bestDistance)
+      {
+        bestDistance = distance;
+        bestT = t;
+        bestEdge = static_cast<std::uint32_t>(start);
+      }
+    }
+    // A centre that projects beyond the owner's vertex on both edges sits at the vertex.
+    if (bestEdge != none && bestT > 0.0 && bestT < 1.0)
+    {
+      inserted[{ c, bestEdge }].emplace_back(bestT, u);
+    }
+  }
+  std::vector<Polyline> dense(curves.size());
+  for (std::uint32_t c = 0; c < curves.size(); ++c)
+  {
+    const Polyline& line = curves[c];
+    dense[c].Closed = line.Closed;
+    const std::uint32_t m = static_cast<std::uint32_t>(line.Ids.size());
+    for (std::uint32_t k = 0; k < m; ++k)
+    {
+      dense[c].Ids.push_back(line.Ids[k]);
+      const auto it = inserted.find({ c, k });
+      if (it != inserted.end())
+      {
+        auto& list = it->second;
+        std::sort(list.begin(), list.end());
+        for (const auto& entry : list)
+        {
+          dense[c].Ids.push_back(entry.second);
+        }
+      }
+    }
+  }
+  return dense;
+}
+
+CurveReconstructionResult ReconstructAtUnit(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, double unit, const ProgressCallback& progress,
+  double progressBegin, double progressEnd)
+{
+  CurveReconstructionResult result;
+  result.FeatureSize = unit;
+  CenterPointParameters estimation = parameters.Estimation;
+  estimation.FeatureSize = unit;
+  const double progressMid = progressBegin + 0.9 * (progressEnd - progressBegin);
+  result.Centers = EstimateCenterPoints<2>(samples, estimation, progress, progressBegin, progressMid);
+
+  const std::size_t n = result.Centers.size();
+  PointList<2> centers(n);
+  std::vector<double> keys(n);
+  std::vector<double> radii(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const CenterPoint<2>& c = result.Centers[i];
+    centers[i] = c.Center;
+    keys[i] = c.Width;
+    radii[i] = unit * std::pow(c.Width / unit, parameters.PruningExponent);
+    result.NotConverged += c.CoarseConverged ? 0 : 1;
+  }
+  result.Pruning = PruneCenterPoints<2>(centers, keys, radii);
+
+  PointList<2> selected;
+  selected.reserve(result.Pruning.Selected.size());
+  for (const std::uint32_t s : result.Pruning.Selected)
+  {
+    selected.push_back(centers[s]);
+  }
+  const std::vector<Edge> edges = NNCrustEdges(selected);
+  result.Curves = ExtractPolylines(selected.size(), edges, &result.Graph);
+  for (Polyline& line : result.Curves)
+  {
+    for (std::uint32_t& id : line.Ids)
+    {
+      id = result.Pruning.Selected[id];
+    }
+  }
+  result.DensifiedCurves = Densify(result.Centers, result.Pruning, result.Curves);
+  if (progress && !progress(progressEnd))
+  {
+    throw Aborted{};
+  }
+  return result;
+}
+
+/// Distance from each point to the nearest Voronoi vertex of the point set.
+std::vector<double> DistanceToVoronoiVertices(const PointList<2>& points)
+{
+  std::vector<double> distances(points.size(), std::numeric_limits<double>::infinity());
+  std::vector<Kernel::Point_2> input;
+  input.reserve(points.size());
+  for (const Vec2& p : points)
+  {
+    input.emplace_back(p.x(), p.y());
+  }
+  CGAL::Delaunay_triangulation_2<Kernel> dt(input.begin(), input.end());
+  PointList<2> vertices;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+  {
+    const auto c = dt.circumcenter(f);
+    if (std::isfinite(c.x()) && std::isfinite(c.y()))
+    {
+      vertices.emplace_back(c.x(), c.y());
+    }
+  }
+  if (vertices.empty())
+  {
+    return distances;
+  }
+  const KdTree<2> tree(vertices);
+  std::vector<std::uint32_t> ids;
+  std::vector<double> d2;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    tree.Nearest(points[i], 1, ids, d2);
+    if (!d2.empty())
+    {
+      distances[i] = std::sqrt(d2[0]);
+    }
+  }
+  return distances;
+}
+} // namespace
+
+double EstimateCurveFeatureSize(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, const ProgressCallback& progress,
+  double progressBegin, double progressEnd)
+{
+  // The pilot unit: a tenth of the bounding-box diagonal, a scale every curve of the
+  // input reaches but no thesis quantity depends on.
+  Vec2 low = samples.front();
+  Vec2 high = samples.front();
+  for (const Vec2& p : samples)
+  {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  double unit = 0.1 * (high - low).norm();
+  const int rounds = std::max(1, parameters.FeatureSizeIterations);
+  for (int round = 0; round < rounds; ++round)
+  {
+    const double span = (progressEnd - progressBegin) / rounds;
+    const CurveReconstructionResult pilot = ReconstructAtUnit(samples, parameters, unit, progress,
+      progressBegin + round * span, progressBegin + (round + 1) * span);
+    PointList<2> selected;
+    for (const std::uint32_t s : pilot.Pruning.Selected)
+    {
+      selected.push_back(pilot.Centers[s].Center);
+    }
+    if (selected.size() < 4)
+    {
+      break;
+    }
+    std::vector<double> lfs = DistanceToVoronoiVertices(selected);
+    const std::size_t decile = lfs.size() / 10;
+    std::nth_element(lfs.begin(), lfs.begin() + decile, lfs.end());
+    const double estimate = lfs[decile];
+    if (!std::isfinite(estimate) || estimate <= 0.0)
+    {
+      break;
+    }
+    // One round moves the unit by at most a factor 10, so a poor pilot cannot run away.
+    const double next = std::clamp(estimate, unit / 10.0, unit * 10.0);
+    const bool settled = std::abs(next - unit) < 0.05 * unit;
+    unit = next;
+    if (settled)
+    {
+      break;
+    }
+  }
+  return unit;
+}
+
+CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, const ProgressCallback& progress)
+{
+  if (samples.empty())
+  {
+    return {};
+  }
+  double unit = parameters.Estimation.FeatureSize;
+  bool estimated = false;
+  double begin = 0.0;
+  if (!(unit > 0.0))
+  {
+    unit = EstimateCurveFeatureSize(samples, parameters, progress, 0.0, 0.6);
+    estimated = true;
+    begin = 0.6;
+  }
+  CurveReconstructionResult result =
+    ReconstructAtUnit(samples, parameters, unit, progress, begin, 1.0);
+  result.FeatureSizeEstimated = estimated;
+  return result;
+}
+} // namespace faithful

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Curve reconstruction from noisy samples, thesis (seed 000) chapter 3:
+//   Point Estimation  a centre point s* for every sample s (CenterPoints/);
+//   Pruning           by decreasing width(refined(s)), deleting centres within
+//                     width(refined(s))^(1/3) of each selected one;
+//   Output            NN-crust on the selected centres.
+// Several disjoint closed curves come out as several closed polylines.
+#pragma once
+
+#include "CenterPoints/CenterPointEstimator.h"
+#include "CenterPoints/Pruning.h"
+#include "CurveReconstruction/NNCrust.h"
+
+#include <vector>
+
+namespace faithful
+{
+struct CurveReconstructionParameters
+{
+  /// Estimation constants. Estimation.FeatureSize <= 0 asks for an estimate (see
+  /// EstimateCurveFeatureSize).
+  CenterPointParameters Estimation;
+  /// Pruning radius = FeatureSize * (width / FeatureSize)^PruningExponent (thesis: 1/3).
+  double PruningExponent = 1.0 / 3.0;
+  /// Rounds of the feature-size estimate when FeatureSize <= 0.
+  int FeatureSizeIterations = 3;
+};
+
+struct CurveReconstructionResult
+{
+  std::vector<CenterPoint<2>> Centers;
+  PruningResult Pruning;
+  /// Polylines through selected centres (ids index Centers).
+  std::vector<Polyline> Curves;
+  /// The same polylines with every unselected centre inserted, in order, along the
+  /// edge its sample belongs to (ids index Centers).
+  std::vector<Polyline> DensifiedCurves;
+  PolylineGraphReport Graph;
+  /// The length unit used, and whether it was estimated from the data.
+  double FeatureSize = 0.0;
+  bool FeatureSizeEstimated = false;
+  /// Samples whose coarse neighbourhood never met the Rho rule.
+  std::size_t NotConverged = 0;
+};
+
+/// Runs the whole chapter-3 pipeline. Throws Aborted when progress returns false.
+CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, const ProgressCallback& progress = nullptr);
+
+/// Estimate of the minimum local feature size: a pilot reconstruction at a unit taken
+/// from the data, then the distance from its selected centres to the nearest Voronoi
+/// vertex of the selected centres (an approximation of the medial axis, as the thesis
+/// suggests in section 2.1), lower decile over the centres; repeated `rounds` times,
+/// each round using the previous estimate as its unit.
+double EstimateCurveFeatureSize(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, const ProgressCallback& progress = nullptr,
+  double progressBegin = 0.0, double progressEnd = 1.0);
+
+} // namespace faithful

@@ -1,0 +1,329 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkNoisyCurveReconstruction.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellTypes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "Common/PlaneFit.h"
+#include "CurveReconstruction/NoisyCurveReconstruction.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+vtkStandardNewMacro(vtkNoisyCurveReconstruction);
+
+namespace
+{
+template <class ArrayT>
+vtkSmartPointer<ArrayT> NewArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+
+void AddFieldValue(vtkPolyData* output, const char* name, double value)
+{
+  auto array = NewArray<vtkDoubleArray>(name, 1, 1);
+  array->SetValue(0, value);
+  output->GetFieldData()->AddArray(array);
+}
+
+/// Polylines through centre points: a new point per distinct centre used.
+void WriteCurves(const std::vector<faithful::Polyline>& curves,
+  const std::vector<faithful::CenterPoint<2>>& centers, const faithful::PlaneFrame& frame,
+  const std::vector<unsigned char>& selected, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  auto sampleIds = NewArray<vtkIdTypeArray>("SourceSampleId", 1, 0);
+  auto selectedArray = NewArray<vtkUnsignedCharArray>("Selected", 1, 0);
+  auto curveIds = NewArray<vtkIntArray>("CurveId", 1, 0);
+  auto closed = NewArray<vtkUnsignedCharArray>("Closed", 1, 0);
+  for (std::size_t c = 0; c < curves.size(); ++c)
+  {
+    const faithful::Polyline& line = curves[c];
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (const std::uint32_t id : line.Ids)
+    {
+      const faithful::Vec3 p = frame.FromPlane(centers[id].Center);
+      points->InsertNextPoint(p.data());
+      sampleIds->InsertNextValue(id);
+      selectedArray->InsertNextValue(selected[id]);
+    }
+    const vtkIdType count = static_cast<vtkIdType>(line.Ids.size());
+    lines->InsertNextCell(count + (line.Closed ? 1 : 0));
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      lines->InsertCellPoint(first + k);
+    }
+    if (line.Closed)
+    {
+      lines->InsertCellPoint(first);
+    }
+    curveIds->InsertNextValue(static_cast<int>(c));
+    closed->InsertNextValue(line.Closed ? 1 : 0);
+  }
+  output->SetPoints(points);
+  output->SetLines(lines);
+  output->GetPointData()->AddArray(sampleIds);
+  output->GetPointData()->AddArray(selectedArray);
+  output->GetCellData()->AddArray(curveIds);
+  output->GetCellData()->AddArray(closed);
+}
+} // namespace
+
+vtkNoisyCurveReconstruction::vtkNoisyCurveReconstruction()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(3);
+}
+
+int vtkNoisyCurveReconstruction::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+int vtkNoisyCurveReconstruction::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* curvesOutput = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* centersOutput = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* denseOutput = vtkPolyData::GetData(outputVector, 2);
+  this->UsedFeatureSize = 0.0;
+  if (!input || !curvesOutput || !centersOutput || !denseOutput)
+  {
+    vtkErrorMacro("Missing input or output data object.");
+    return 0;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n == 0)
+  {
+    vtkErrorMacro("The input has no points: nothing to reconstruct.");
+    return 1;
+  }
+  if (n < MinimumNumberOfSamples)
+  {
+    vtkErrorMacro("The input has " << n << " points; a curve needs at least "
+                                   << MinimumNumberOfSamples << " samples.");
+    return 1;
+  }
+  if (n >= static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    vtkErrorMacro("The input has " << n << " points, more than this filter indexes.");
+    return 1;
+  }
+  // Cells are not used: only the points are samples. Say so when there are others.
+  vtkIdType otherCells = 0;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int type = input->GetCellType(c);
+    otherCells += (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL) ? 0 : 1;
+  }
+  if (otherCells > 0)
+  {
+    vtkWarningMacro("The input has " << otherCells
+                                     << " cells that are not vertices; they are ignored and "
+                                        "every point is used as a sample.");
+  }
+
+  faithful::PointList<3> points3(n);
+  vtkIdType notFinite = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    input->GetPoint(i, points3[i].data());
+    notFinite += points3[i].allFinite() ? 0 : 1;
+  }
+  if (notFinite > 0)
+  {
+    vtkErrorMacro("The input has " << notFinite << " points with NaN or infinite coordinates.");
+    return 1;
+  }
+  const faithful::PlaneFrame frame = faithful::FitPlane(points3);
+  if (frame.Diagonal == 0.0)
+  {
+    vtkErrorMacro("All " << n << " input points coincide: they sample no curve.");
+    return 1;
+  }
+  if (frame.Flatness < 1e-9)
+  {
+    vtkErrorMacro("The input points are collinear: they sample no closed curve.");
+    return 1;
+  }
+  if (frame.MaxDeviation > this->PlanarityTolerance * frame.Diagonal)
+  {
+    vtkErrorMacro("The input points are not planar: the largest distance from the fitted plane is "
+      << frame.MaxDeviation << " (" << frame.MaxDeviation / frame.Diagonal
+      << " of the bounding-box diagonal; tolerance " << this->PlanarityTolerance << ").");
+    return 1;
+  }
+  faithful::PointList<2> samples(n);
+  {
+    std::set<std::pair<double, double>> distinct;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      samples[i] = frame.ToPlane(points3[i]);
+      if (distinct.size() < static_cast<std::size_t>(MinimumNumberOfSamples))
+      {
+        distinct.insert({ samples[i].x(), samples[i].y() });
+      }
+    }
+    if (distinct.size() < static_cast<std::size_t>(MinimumNumberOfSamples))
+    {
+      vtkErrorMacro("The input has only " << distinct.size()
+                                          << " distinct points; a curve needs at least "
+                                          << MinimumNumberOfSamples << ".");
+      return 1;
+    }
+  }
+
+  faithful::CurveReconstructionParameters parameters;
+  parameters.Estimation.FeatureSize = this->FeatureSize;
+  parameters.Estimation.Omega = this->Omega;
+  parameters.Estimation.Rho = this->Rho;
+  parameters.Estimation.CoarseGrowth = this->CoarseGrowthFactor;
+  parameters.Estimation.MaxCoarseRadius = this->MaxCoarseRadius;
+  parameters.Estimation.MaxTilt = vtkMath::RadiansFromDegrees(this->MaxTiltAngle);
+  parameters.Estimation.Threads = static_cast<unsigned>(this->NumberOfThreads);
+  parameters.PruningExponent = this->PruningExponent;
+  parameters.FeatureSizeIterations = this->FeatureSizeIterations;
+
+  faithful::CurveReconstructionResult result;
+  try
+  {
+    result = faithful::ReconstructCurves(samples, parameters, [this](double fraction) {
+      this->UpdateProgress(fraction);
+      return this->GetAbortExecute() == 0;
+    });
+  }
+  catch (const faithful::Aborted&)
+  {
+    vtkWarningMacro("Aborted: the outputs are empty.");
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Reconstruction failed: " << e.what());
+    return 1;
+  }
+  this->UsedFeatureSize = result.FeatureSize;
+
+  // Centre points.
+  std::vector<unsigned char> selected(n, 0);
+  for (const std::uint32_t s : result.Pruning.Selected)
+  {
+    selected[s] = 1;
+  }
+  std::vector<int> curveOf(n, -1);
+  for (std::size_t c = 0; c < result.DensifiedCurves.size(); ++c)
+  {
+    for (const std::uint32_t id : result.DensifiedCurves[c].Ids)
+    {
+      curveOf[id] = static_cast<int>(c);
+    }
+  }
+  {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    auto width = NewArray<vtkDoubleArray>("Width", 1, n);
+    auto height = NewArray<vtkDoubleArray>("Height", 1, n);
+    auto initialRadius = NewArray<vtkDoubleArray>("InitialRadius", 1, n);
+    auto coarseRadius = NewArray<vtkDoubleArray>("CoarseRadius", 1, n);
+    auto coarseWidth = NewArray<vtkDoubleArray>("CoarseWidth", 1, n);
+    auto normals = NewArray<vtkDoubleArray>("Normals", 3, n);
+    auto tangents = NewArray<vtkDoubleArray>("Tangent", 3, n);
+    auto selectedArray = NewArray<vtkUnsignedCharArray>("Selected", 1, n);
+    auto converged = NewArray<vtkUnsignedCharArray>("CoarseConverged", 1, n);
+    auto sampleIds = NewArray<vtkIdTypeArray>("SourceSampleId", 1, n);
+    auto curveIds = NewArray<vtkIntArray>("CurveId", 1, n);
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      const faithful::CenterPoint<2>& c = result.Centers[i];
+      const faithful::Vec3 p = frame.FromPlane(c.Center);
+      points->SetPoint(i, p.data());
+      width->SetValue(i, c.Width);
+      height->SetValue(i, c.Height);
+      initialRadius->SetValue(i, c.InitialRadius);
+      coarseRadius->SetValue(i, c.CoarseRadius);
+      coarseWidth->SetValue(i, c.CoarseWidth);
+      const faithful::Vec3 normal = frame.DirectionFromPlane(c.Normal);
+      const faithful::Vec3 tangent = frame.DirectionFromPlane(faithful::Vec2(-c.Normal.y(), c.Normal.x()));
+      normals->SetTuple(i, normal.data());
+      tangents->SetTuple(i, tangent.data());
+      selectedArray->SetValue(i, selected[i]);
+      converged->SetValue(i, c.CoarseConverged ? 1 : 0);
+      sampleIds->SetValue(i, i);
+      curveIds->SetValue(i, curveOf[i]);
+      verts->InsertNextCell(1, &i);
+    }
+    centersOutput->SetPoints(points);
+    centersOutput->SetVerts(verts);
+    vtkPointData* pd = centersOutput->GetPointData();
+    for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ width, height, initialRadius,
+           coarseRadius, coarseWidth, tangents, selectedArray, converged, sampleIds, curveIds })
+    {
+      pd->AddArray(array);
+    }
+    pd->SetNormals(normals);
+  }
+  WriteCurves(result.Curves, result.Centers, frame, selected, curvesOutput);
+  WriteCurves(result.DensifiedCurves, result.Centers, frame, selected, denseOutput);
+  for (vtkPolyData* output : { curvesOutput, denseOutput })
+  {
+    AddFieldValue(output, "FeatureSize", result.FeatureSize);
+    AddFieldValue(output, "FeatureSizeEstimated", result.FeatureSizeEstimated ? 1.0 : 0.0);
+    AddFieldValue(output, "NotConverged", static_cast<double>(result.NotConverged));
+    AddFieldValue(output, "Junctions", static_cast<double>(result.Graph.Junctions));
+    AddFieldValue(output, "OpenChains", static_cast<double>(result.Graph.OpenChains));
+  }
+  if (result.Graph.Junctions > 0 || result.Graph.OpenChains > 0)
+  {
+    vtkWarningMacro("The reconstructed curve graph is not a set of closed curves ("
+      << result.Graph.OpenChains << " open chains, " << result.Graph.Junctions
+      << " junctions): the sample may be too sparse or too noisy for the parameters.");
+  }
+  if (result.NotConverged > 0)
+  {
+    vtkDebugMacro(<< result.NotConverged << " samples did not meet the Rho rule.");
+  }
+  return 1;
+}
+
+void vtkNoisyCurveReconstruction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureSize: " << this->FeatureSize << "\n";
+  os << indent << "Omega: " << this->Omega << "\n";
+  os << indent << "Rho: " << this->Rho << "\n";
+  os << indent << "CoarseGrowthFactor: " << this->CoarseGrowthFactor << "\n";
+  os << indent << "MaxCoarseRadius: " << this->MaxCoarseRadius << "\n";
+  os << indent << "MaxTiltAngle: " << this->MaxTiltAngle << "\n";
+  os << indent << "PruningExponent: " << this->PruningExponent << "\n";
+  os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
+  os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";
+}

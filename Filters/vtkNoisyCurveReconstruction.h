@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkNoisyCurveReconstruction
+ * @brief   Closed curves from noisy planar samples (Poon's thesis, chapters 2-3).
+ *
+ * Every input point is a noisy sample of one of several disjoint smooth closed curves
+ * lying in a plane. For each sample a centre point is estimated from three
+ * neighbourhoods (initial disk, coarse disk grown with its minimum-width strip, refined
+ * rectangle rotated within MaxTiltAngle of the strip normal); centre points are pruned
+ * by decreasing width with the width^(1/3) rule and NN-crust joins the survivors.
+ *
+ * Lengths are measured in units of the minimum local feature size, FeatureSize
+ * (0 = estimate it from the data: see README). The output does not depend on the
+ * position, orientation or scale of the input.
+ *
+ * Input: any vtkPointSet whose points lie in a plane (z = 0 or any other plane).
+ * Output port 0: one polyline per reconstructed curve through the selected centre
+ * points; a closed curve repeats its first point id. Cell data CurveId, Closed; point
+ * data SourceSampleId. Field data FeatureSize, FeatureSizeEstimated, NotConverged.
+ * Output port 1: every centre point (one vertex each) with arrays Width, Height,
+ * InitialRadius, CoarseRadius, CoarseWidth, Normals, Tangent, Selected,
+ * CoarseConverged, SourceSampleId, CurveId.
+ * Output port 2: the densified curves: the same polylines with every unselected centre
+ * point inserted along the edge its sample belongs to (same topology).
+ */
+#ifndef vtkNoisyCurveReconstruction_h
+#define vtkNoisyCurveReconstruction_h
+
+#include "FaithfulFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class FAITHFULFILTERS_EXPORT vtkNoisyCurveReconstruction : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkNoisyCurveReconstruction* New();
+  vtkTypeMacro(vtkNoisyCurveReconstruction, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The length unit of the theory, the minimum local feature size, in input units.
+   * 0 (default) estimates it from the data; GetUsedFeatureSize() tells the value used.
+   */
+  vtkSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FeatureSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * initial(s) is sized by the ln^(1+Omega) n nearest samples (thesis: any Omega > 0).
+   * Default 0.5.
+   */
+  vtkSetClampMacro(Omega, double, 0.01, 4.0);
+  vtkGetMacro(Omega, double);
+  ///@}
+
+  ///@{
+  /**
+   * coarse(s) grows until radius >= Rho * width of its minimum-width strip.
+   * Default 5 (the thesis requires Rho >= 5).
+   */
+  vtkSetClampMacro(Rho, double, 1.0, 1000.0);
+  vtkGetMacro(Rho, double);
+  ///@}
+
+  ///@{
+  /** Ratio between successive radii while coarse(s) grows. Default 1.25. */
+  vtkSetClampMacro(CoarseGrowthFactor, double, 1.01, 4.0);
+  vtkGetMacro(CoarseGrowthFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Largest radius of coarse(s), in feature-size units. When the Rho rule is not met
+   * below it (noise too large for Rho) the radius with the best radius/width ratio is
+   * used and the centre point is flagged CoarseConverged = 0. Default 1.
+   */
+  vtkSetClampMacro(MaxCoarseRadius, double, 0.01, 100.0);
+  vtkGetMacro(MaxCoarseRadius, double);
+  ///@}
+
+  ///@{
+  /** Tilt range of refined(s) around the strip normal, degrees. Default 18 (pi/10). */
+  vtkSetClampMacro(MaxTiltAngle, double, 0.0, 45.0);
+  vtkGetMacro(MaxTiltAngle, double);
+  ///@}
+
+  ///@{
+  /** Pruning radius = width^PruningExponent in feature-size units. Default 1/3. */
+  vtkSetClampMacro(PruningExponent, double, 0.05, 1.0);
+  vtkGetMacro(PruningExponent, double);
+  ///@}
+
+  ///@{
+  /** Rounds of the feature-size estimate when FeatureSize is 0. Default 3. */
+  vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
+  vtkGetMacro(FeatureSizeIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Largest distance from the fitted plane, relative to the bounding-box diagonal, for
+   * the input to count as planar. Default 1e-6.
+   */
+  vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
+  vtkGetMacro(PlanarityTolerance, double);
+  ///@}
+
+  ///@{
+  /** Threads for the per-sample estimation (0 = all cores). Default 0. */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /** Feature size used by the last execution (estimated or given). */
+  vtkGetMacro(UsedFeatureSize, double);
+
+  /** Fewest samples the filter accepts. */
+  static constexpr int MinimumNumberOfSamples = 8;
+
+protected:
+  vtkNoisyCurveReconstruction();
+  ~vtkNoisyCurveReconstruction() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double FeatureSize = 0.0;
+  double Omega = 0.5;
+  double Rho = 5.0;
+  double CoarseGrowthFactor = 1.25;
+  double MaxCoarseRadius = 1.0;
+  double MaxTiltAngle = 18.0;
+  double PruningExponent = 1.0 / 3.0;
+  int FeatureSizeIterations = 3;
+  double PlanarityTolerance = 1e-6;
+  int NumberOfThreads = 0;
+  double UsedFeatureSize = 0.0;
+
+private:
+  vtkNoisyCurveReconstruction(const vtkNoisyCurveReconstruction&) = delete;
+  void operator=(const vtkNoisyCurveReconstruction&) = delete;
+};
+
+#endif
