@@ -1,5 +1,5 @@
 # Faithful: provably faithful reconstruction and meshing filters for VTK and ParaView.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.16...3.25)
 project(Faithful VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -20,6 +20,10 @@ include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+# Installed, every library finds its siblings ($ORIGIN) and the Python extension in
+# lib/python3/dist-packages/faithful finds lib/ ($ORIGIN/../../..): no LD_LIBRARY_PATH.
+set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../../..")
 
 find_program(FAITHFUL_CCACHE ccache)
 if (FAITHFUL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

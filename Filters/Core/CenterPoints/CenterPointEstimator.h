@@ -53,7 +53,8 @@ struct CenterPoint
   double Width = 0.0;
   /// Extent of refined(s) along its axis.
   double Height = 0.0;
-  /// False when coarse(s) reached MaxCoarseRadius without meeting the Rho rule.
+  /// False when coarse(s) stopped without meeting the Rho rule (MaxCoarseRadius reached,
+  /// or the ratio fell below half its best).
   bool CoarseConverged = true;
   /// Number of samples inside refined(s).
   std::uint32_t RefinedCount = 0;

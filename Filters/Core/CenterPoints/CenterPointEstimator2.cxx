@@ -25,17 +25,22 @@ double InitialRadius<2>(double nearestRadius, const CenterPointParameters&)
 }
 
 template <>
-Slab<2> MinimumWidthSlab<2>(const PointList<2>& localPoints)
+Slab<2> MinimumWidthSlab<2>(const PointList<2>& points, PointList<2>& hullOut)
 {
-  thread_local std::vector<Kernel::Point_2> points;
+  thread_local std::vector<Kernel::Point_2> input;
   thread_local std::vector<Kernel::Point_2> hull;
-  points.clear();
+  input.clear();
   hull.clear();
-  for (const Vec2& p : localPoints)
+  for (const Vec2& p : points)
   {
-    points.emplace_back(p.x(), p.y());
+    input.emplace_back(p.x(), p.y());
   }
-  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
+  hullOut.clear();
+  for (const auto& p : hull)
+  {
+    hullOut.emplace_back(p.x(), p.y());
+  }
   Slab<2> slab;
   if (hull.size() < 2)
   {
@@ -45,21 +50,21 @@ Slab<2> MinimumWidthSlab<2>(const PointList<2>& localPoints)
   if (hull.size() == 2)
   {
     // Collinear samples: a strip of width zero along their line.
-    const Vec2 along(hull[1].x() - hull[0].x(), hull[1].y() - hull[0].y());
+    const Vec2 along = hullOut[1] - hullOut[0];
     slab.Normal = Vec2(-along.y(), along.x()).normalized();
     slab.Width = 0.0;
     return slab;
   }
+  // Rotating calipers over the hull (CGAL): exact minimum-width strip.
   std::array<Kernel::Line_2, 2> lines;
-  auto end = CGAL::min_strip_2(hull.begin(), hull.end(), lines.begin());
+  const auto end = CGAL::min_strip_2(hull.begin(), hull.end(), lines.begin());
   if (end - lines.begin() < 2)
   {
     slab.Valid = false;
     return slab;
   }
   const Vec2 normal(lines[0].a(), lines[0].b());
-  const double length = normal.norm();
-  slab.Normal = normal / length;
+  slab.Normal = normal.normalized();
   slab.Width = std::sqrt(CGAL::squared_distance(lines[1].point(0), lines[0]));
   return slab;
 }

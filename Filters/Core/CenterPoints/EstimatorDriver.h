@@ -30,8 +30,9 @@ struct Slab
 /// All lengths in feature-size units, points relative to the sample s.
 template <int D>
 double InitialRadius(double nearestRadius, const CenterPointParameters& parameters);
+/// Thinnest slab holding `points`; `hull` receives the vertices of their convex hull.
 template <int D>
-Slab<D> MinimumWidthSlab(const PointList<D>& localPoints);
+Slab<D> MinimumWidthSlab(const PointList<D>& points, PointList<D>& hull);
 template <int D>
 void RefineNeighbourhood(const PointList<D>& localPoints, const CenterPointParameters& parameters,
   CenterPoint<D>& point);
@@ -44,35 +45,50 @@ void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t
 {
   thread_local std::vector<std::uint32_t> ids;
   thread_local std::vector<double> squaredDistances;
-  thread_local PointList<D> local;
+  thread_local PointList<D> local;      // samples in coarse(s), relative to s
+  thread_local PointList<D> candidates; // hull of the previous disk + the new samples
+  thread_local PointList<D> hull;
   const double unit = parameters.FeatureSize;
   const Vec<D>& origin = samples[s];
-  auto gather = [&](double radius) {
-    tree.WithinRadius(origin, radius * unit, ids);
-    local.resize(ids.size());
-    for (std::size_t i = 0; i < ids.size(); ++i)
-    {
-      local[i] = (samples[ids[i]] - origin) / unit;
-    }
-  };
 
   tree.Nearest(origin, initialCount, ids, squaredDistances);
   const double nearest = std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back()) / unit;
   point.InitialRadius = InitialRadius<D>(nearest, parameters);
 
-  double radius = std::max(point.InitialRadius, nearest);
+  // Coincident samples give a zero k-nearest radius; the disk must still grow.
+  constexpr double smallestRadius = 1e-9;
+  double radius = std::max({ point.InitialRadius, nearest, smallestRadius });
   const double maxRadius = std::max(parameters.MaxCoarseRadius, radius);
   double bestRatio = -1.0;
   double bestRadius = radius;
   Slab<D> bestSlab;
   point.CoarseConverged = false;
-  for (;;)
+  local.clear();
+  hull.clear();
+  double previousRadius = -1.0;
+  // Growth by CoarseGrowth from smallestRadius reaches any MaxCoarseRadius in far fewer
+  // steps than this; the bound only guards against a non-terminating loop.
+  for (int step = 0; step < 10000; ++step)
   {
-    gather(radius);
-    const Slab<D> slab = MinimumWidthSlab<D>(local);
+    // The hull of a growing disk is the hull of the previous hull and the samples of the
+    // new annulus, so each step only adds the annulus.
+    tree.WithinRadius(origin, radius * unit, ids);
+    candidates = hull;
+    const double previous2 = previousRadius < 0.0 ? -1.0 : previousRadius * previousRadius;
+    for (const std::uint32_t id : ids)
+    {
+      const Vec<D> q = (samples[id] - origin) / unit;
+      if (q.squaredNorm() > previous2)
+      {
+        local.push_back(q);
+        candidates.push_back(q);
+      }
+    }
+    const Slab<D> slab = MinimumWidthSlab<D>(candidates, hull);
     if (slab.Valid)
     {
-      const double ratio = slab.Width > 0.0 ? radius / slab.Width : std::numeric_limits<double>::infinity();
+      const double ratio =
+        slab.Width > 0.0 ? radius / slab.Width : std::numeric_limits<double>::infinity();
       if (ratio > bestRatio)
       {
         bestRatio = ratio;
@@ -84,16 +100,27 @@ void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t
         point.CoarseConverged = true;
         break;
       }
+      // Past its peak the ratio falls like 1/radius (the curve bends out of the strip):
+      // once it is below half the best, growing further cannot meet the rule.
+      if (ratio < 0.5 * bestRatio)
+      {
+        break;
+      }
     }
     if (radius >= maxRadius)
     {
       break;
     }
+    previousRadius = radius;
     radius = std::min(radius * parameters.CoarseGrowth, maxRadius);
   }
-  if (!point.CoarseConverged && bestRadius != radius)
+  if (bestRadius < radius)
   {
-    gather(bestRadius);
+    // Back to the disk of the best ratio.
+    const double best2 = bestRadius * bestRadius;
+    local.erase(std::remove_if(local.begin(), local.end(),
+                  [&](const Vec<D>& q) { return q.squaredNorm() > best2; }),
+      local.end());
   }
   point.CoarseRadius = bestRadius;
   point.CoarseWidth = bestSlab.Width;

@@ -1,0 +1,5 @@
+# Benchmarks beside their CGAL peers. Built, never registered with ctest: they take
+# minutes and report numbers rather than pass or fail.
+add_executable(BenchmarkNoisyCurves BenchmarkNoisyCurves.cxx)
+target_include_directories(BenchmarkNoisyCurves PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_link_libraries(BenchmarkNoisyCurves PRIVATE FaithfulCore CGAL::CGAL)

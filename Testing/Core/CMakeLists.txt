@@ -1,0 +1,11 @@
+# Unit tests of the VTK-free cores.
+find_package(GTest REQUIRED)
+add_executable(FaithfulCoreTests
+  TestCenterPoints.cxx
+  TestNNCrust.cxx
+  TestCurveReconstruction.cxx)
+target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(FaithfulCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600)

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "CenterPoints/CenterPointEstimator.h"
+#include "CenterPoints/Pruning.h"
+#include "NoisyCurveSamples.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace faithful;
+namespace samples = faithful::testing;
+
+TEST(CenterPoints, InitialCountFollowsTheThesis)
+{
+  // ln^(1+omega) n for curves, ln^omega n for surfaces.
+  EXPECT_EQ(InitialNeighbourCount(10000, 2, 0.5), static_cast<std::size_t>(std::ceil(std::pow(std::log(1e4), 1.5))));
+  EXPECT_EQ(InitialNeighbourCount(10000, 3, 1.0), static_cast<std::size_t>(std::ceil(std::log(1e4))));
+  EXPECT_GE(InitialNeighbourCount(5, 2, 0.01), 4u);
+}
+
+TEST(CenterPoints, NoiseFreeLineGivesExactCentersAndNormals)
+{
+  // Samples on the x axis: every strip has width 0, every centre is on the line.
+  PointList<2> samples;
+  for (int i = 0; i < 2000; ++i)
+  {
+    samples.emplace_back(i * 1e-3, 0.0);
+  }
+  CenterPointParameters parameters;
+  const auto centers = EstimateCenterPoints<2>(samples, parameters);
+  ASSERT_EQ(centers.size(), samples.size());
+  for (const auto& c : centers)
+  {
+    EXPECT_NEAR(c.Center.y(), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(c.Normal.y()), 1.0, 1e-9);
+    EXPECT_TRUE(c.CoarseConverged);
+  }
+}
+
+TEST(CenterPoints, CentersAreCloserToTheCurveThanSamples)
+{
+  const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
+  const double delta = 0.005;
+  const PointList<2> samples = truth.Sample(20000, delta, 7);
+  CenterPointParameters parameters; // unit = 1 = min lfs by construction
+  const auto centers = EstimateCenterPoints<2>(samples, parameters);
+  double sampleError = 0.0, centerError = 0.0;
+  for (std::size_t i = 0; i < samples.size(); ++i)
+  {
+    sampleError += truth.Distance(samples[i]);
+    centerError += truth.Distance(centers[i].Center);
+  }
+  // Uniform noise in [-delta, delta] has mean |e| = delta / 2.
+  EXPECT_NEAR(sampleError / samples.size(), delta / 2, delta / 20);
+  EXPECT_LT(centerError / samples.size(), 0.3 * sampleError / samples.size());
+}
+
+TEST(CenterPoints, ProgressCanAbort)
+{
+  const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
+  const PointList<2> samples = truth.Sample(50000, 0.005, 3);
+  CenterPointParameters parameters;
+  int calls = 0;
+  EXPECT_THROW(EstimateCenterPoints<2>(samples, parameters, [&](double) { return ++calls < 2; }), Aborted);
+}
+
+TEST(Pruning, SelectsByDecreasingKeyAndDeletesWithinRadius)
+{
+  PointList<2> centers = { Vec2(0, 0), Vec2(0.5, 0), Vec2(1.0, 0), Vec2(3, 0) };
+  const std::vector<double> keys = { 1.0, 3.0, 2.0, 0.5 };
+  const std::vector<double> radii = { 0.6, 0.6, 0.6, 0.6 };
+  const PruningResult result = PruneCenterPoints<2>(centers, keys, radii);
+  // 1 (key 3) first deletes 0 and 2; then 3 survives.
+  ASSERT_EQ(result.Selected, (std::vector<std::uint32_t>{ 1, 3 }));
+  EXPECT_EQ(result.Owner, (std::vector<std::uint32_t>{ 1, 1, 1, 3 }));
+}

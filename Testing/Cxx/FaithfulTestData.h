@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Small helpers shared by the VTK filter tests: read the "x y" sample files of
+// Testing/Data, and collect the errors and warnings a filter reports.
+#pragma once
+
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifndef FAITHFUL_TEST_DATA_DIR
+#error "FAITHFUL_TEST_DATA_DIR must be defined"
+#endif
+
+namespace faithful_test
+{
+/// Points of a whitespace-separated text file ("x y" or "x y z" per line, '#' comments).
+inline vtkSmartPointer<vtkPolyData> ReadPointFile(const std::string& name)
+{
+  std::ifstream in(std::string(FAITHFUL_TEST_DATA_DIR) + "/" + name);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.empty() || line[0] == '#')
+    {
+      continue;
+    }
+    std::istringstream s(line);
+    double p[3] = { 0, 0, 0 };
+    if (s >> p[0] >> p[1])
+    {
+      s >> p[2];
+      points->InsertNextPoint(p);
+    }
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  return data;
+}
+
+/// Records error and warning events of the objects it observes.
+class MessageObserver : public vtkCommand
+{
+public:
+  static MessageObserver* New() { return new MessageObserver; }
+  void Execute(vtkObject*, unsigned long event, void* data) override
+  {
+    const std::string text = data ? static_cast<const char*>(data) : "";
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings) += text + "\n";
+  }
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  void Clear() { this->Errors.clear(), this->Warnings.clear(); }
+  std::string Errors;
+  std::string Warnings;
+};
+} // namespace faithful_test

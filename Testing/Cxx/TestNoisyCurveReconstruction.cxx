@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Regression of vtkNoisyCurveReconstruction against stored baselines, on a generated
+// noisy sample of three curves (thesis noise model) and on a real noisy silhouette.
+#include "FaithfulRegression.h"
+#include "FaithfulTestData.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNoisyCurveReconstruction.h"
+#include "vtkPointData.h"
+
+#include <cstdlib>
+#include <iostream>
+
+namespace
+{
+bool Check(bool condition, const char* what)
+{
+  if (!condition)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+  }
+  return condition;
+}
+
+/// Every polyline of the output is closed (repeats its first point id).
+bool AllClosed(vtkPolyData* curves)
+{
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  auto lines = curves->GetLines();
+  lines->InitTraversal();
+  while (lines->GetNextCell(count, ids))
+  {
+    if (count < 4 || ids[0] != ids[count - 1])
+    {
+      return false;
+    }
+  }
+  return curves->GetNumberOfLines() > 0;
+}
+} // namespace
+
+int TestNoisyCurveReconstruction(int, char*[])
+{
+  int failures = 0;
+  {
+    auto input = faithful_test::ReadPointFile("three_curves_n4000_d0.005.xy");
+    vtkNew<vtkNoisyCurveReconstruction> filter;
+    filter->SetInputData(input);
+    filter->Update();
+    vtkPolyData* curves = filter->GetOutput(0);
+    vtkPolyData* centers = filter->GetOutput(1);
+    vtkPolyData* dense = filter->GetOutput(2);
+    failures += !Check(curves->GetNumberOfLines() == 3, "three curves give three polylines");
+    failures += !Check(AllClosed(curves), "every polyline is closed");
+    failures += !Check(dense->GetNumberOfLines() == 3 && AllClosed(dense), "densified output keeps the topology");
+    failures += !Check(centers->GetNumberOfPoints() == input->GetNumberOfPoints(), "one centre point per sample");
+    for (const char* name : { "Width", "Height", "InitialRadius", "CoarseRadius", "CoarseWidth", "Tangent", "Selected",
+           "CoarseConverged", "SourceSampleId", "CurveId" })
+    {
+      failures += !Check(centers->GetPointData()->GetArray(name) != nullptr, name);
+    }
+    failures += !Check(centers->GetPointData()->GetNormals() != nullptr, "centre normals");
+    failures += !Check(curves->GetFieldData()->GetArray("FeatureSize") != nullptr, "FeatureSize field");
+    // The sample was scaled so that min lfs = 1: the estimate must be of that order.
+    failures += !Check(filter->GetUsedFeatureSize() > 0.4 && filter->GetUsedFeatureSize() < 2.5,
+      "estimated feature size near 1");
+    failures += faithful_test::CompareWithBaseline(curves, "NoisyCurves_ThreeCurves_Curves");
+    failures += faithful_test::CompareWithBaseline(centers, "NoisyCurves_ThreeCurves_Centers");
+    failures += faithful_test::CompareWithBaseline(dense, "NoisyCurves_ThreeCurves_Densified");
+  }
+  {
+    // A real 2%-noise silhouette with 170 samples: far below the n the thesis needs, so
+    // the feature size is given (0.2 of the bounding-box diagonal) and Rho relaxed.
+    auto input = faithful_test::ReadPointFile("apple_2percent_noise.txt");
+    vtkNew<vtkNoisyCurveReconstruction> filter;
+    filter->SetInputData(input);
+    filter->SetFeatureSize(0.2 * input->GetLength());
+    filter->SetRho(2.0);
+    filter->Update();
+    failures += !Check(filter->GetOutput(0)->GetNumberOfLines() == 1 && AllClosed(filter->GetOutput(0)),
+      "the apple silhouette is one closed curve");
+    failures += faithful_test::CompareWithBaseline(filter->GetOutput(0), "NoisyCurves_Apple_Curves");
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}

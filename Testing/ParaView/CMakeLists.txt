@@ -1,0 +1,26 @@
+# ParaView tests: FaithfulPlugin loaded in pvbatch (stack B only). No rendering:
+# Debian's ParaView is GLX-only and pvbatch aborts on rendering without X.
+if (NOT FAITHFUL_BUILD_PARAVIEW_PLUGIN OR NOT TARGET FaithfulPlugin)
+  return ()
+endif ()
+
+find_program(FAITHFUL_PVBATCH_EXECUTABLE
+  NAMES pvbatch
+  HINTS "${ParaView_PREFIX_PATH}/${CMAKE_INSTALL_BINDIR}" "${ParaView_PREFIX_PATH}/bin"
+  DOC "pvbatch of the ParaView the plugin is built against")
+if (NOT FAITHFUL_PVBATCH_EXECUTABLE)
+  message(WARNING "Faithful: pvbatch not found; the ParaView plugin test is not added.")
+  return ()
+endif ()
+
+add_test(NAME ParaView.PluginCurves
+  COMMAND "${FAITHFUL_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_curves.py"
+          "$<TARGET_FILE:FaithfulPlugin>"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(ParaView.PluginCurves PROPERTIES
+  TIMEOUT 300
+  LABELS "ParaView"
+  # Debian's pvbatch initialises Open MPI (one rank, no mpiexec); tests run as root,
+  # which Open MPI refuses unless both variables are set.
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

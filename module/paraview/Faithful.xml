@@ -1,0 +1,226 @@
+<?xml version="1.0"?>
+<!-- SPDX-License-Identifier: GPL-3.0-or-later -->
+<!-- Server-manager XML of FaithfulPlugin. Defaults and ranges repeat
+     Filters/vtkNoisyCurveReconstruction.h (member initialisers, vtkSetClampMacro). -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="NoisyCurveReconstruction"
+                 class="vtkNoisyCurveReconstruction"
+                 label="Noisy Curve Reconstruction">
+      <Documentation
+          short_help="Closed curves from noisy planar samples."
+          long_help="Reconstructs the closed curves sampled, with noise, by the points of a planar point set (Poon's thesis, chapters 2-3).">
+        Every input point is a noisy sample of one of several disjoint smooth closed
+        curves lying in a plane. For each sample a centre point is estimated from three
+        neighbourhoods (initial disk, coarse disk grown with its minimum-width strip,
+        refined rectangle tilted within Max Tilt Angle of the strip normal); centre
+        points are pruned by decreasing width with the width^(1/3) rule, and NN-crust
+        joins the survivors into polylines. Lengths are in units of the minimum local
+        feature size (Feature Size; 0 estimates it). The result does not depend on the
+        position, orientation or scale of the input. Output ports: Curves (one polyline
+        per curve through the selected centre points, a closed curve repeating its first
+        point), Center Points (every centre point, one vertex each, with Width, Height,
+        Selected and the other per-sample arrays), Densified Curves (the same polylines
+        with every unselected centre point inserted along its edge).
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Documentation
+            short_help="Planar point set to reconstruct."
+            long_help="Any vtkPointSet whose points lie in a plane; every point is a sample, cells are ignored.">
+          The noisy samples: any point set (polydata, unstructured grid, ...) whose
+          points lie in one plane (z = 0 or any other). Only the points are used; cells
+          other than vertices are ignored with a warning. At least 8 distinct points.
+        </Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="FeatureSize"
+                            command="SetFeatureSize"
+                            label="Feature Size"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation
+            short_help="Minimum local feature size, in input units (0 = estimate)."
+            long_help="The length unit of the theory, the minimum local feature size of the curves, in input units; 0 estimates it from the data.">
+          The minimum local feature size of the sampled curves, in input units: every
+          other length parameter is measured in this unit. 0 (default) estimates it from
+          the data in Feature Size Iterations rounds; the value used is stored in the
+          FeatureSize field-data array of the outputs.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Omega"
+                            command="SetOmega"
+                            label="Omega"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="4"/>
+        <Documentation
+            short_help="Initial neighbourhood size exponent."
+            long_help="The initial disk of each sample holds its ln^(1+Omega) n nearest samples (the thesis allows any Omega &gt; 0).">
+          Exponent of the initial neighbourhood: the initial disk of a sample is sized by
+          its ln^(1+Omega) n nearest samples, n being the number of samples. The thesis
+          allows any Omega &gt; 0. Default 0.5, range 0.01 to 4.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Rho"
+                            command="SetRho"
+                            label="Rho"
+                            number_of_elements="1"
+                            default_values="5">
+        <DoubleRangeDomain name="range" min="1" max="1000"/>
+        <Documentation
+            short_help="Coarse disk radius to strip width ratio."
+            long_help="The coarse disk grows until its radius is at least Rho times the width of its minimum-width strip (the thesis requires Rho &gt;= 5).">
+          Stopping rule of the coarse neighbourhood: the coarse disk grows until its
+          radius is at least Rho times the width of its minimum-width strip. The thesis
+          requires Rho &gt;= 5. Default 5, range 1 to 1000.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="CoarseGrowthFactor"
+                            command="SetCoarseGrowthFactor"
+                            label="Coarse Growth Factor"
+                            number_of_elements="1"
+                            default_values="1.25"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.01" max="4"/>
+        <Documentation
+            short_help="Ratio between successive coarse radii."
+            long_help="Ratio between successive radii of the coarse disk while it grows.">
+          Ratio between successive radii while the coarse disk grows: smaller values
+          find the Rho radius more precisely, at more cost. Default 1.25, range 1.01
+          to 4.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxCoarseRadius"
+                            command="SetMaxCoarseRadius"
+                            label="Max Coarse Radius"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation
+            short_help="Largest coarse radius, in feature-size units."
+            long_help="Largest radius of the coarse disk, in feature-size units; past it the radius with the best radius/width ratio is used and the centre point is flagged CoarseConverged = 0.">
+          Largest radius of the coarse disk, in feature-size units. When the Rho rule is
+          not met below it (noise too large for Rho), the radius with the best
+          radius/width ratio is used and the centre point is flagged CoarseConverged = 0
+          (Center Points output). Default 1, range 0.01 to 100.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxTiltAngle"
+                            command="SetMaxTiltAngle"
+                            label="Max Tilt Angle"
+                            number_of_elements="1"
+                            default_values="18"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="45"/>
+        <Documentation
+            short_help="Tilt range of the refined rectangle, degrees."
+            long_help="The refined rectangle is rotated within this many degrees of the strip normal of the coarse disk.">
+          Tilt range, in degrees, of the refined rectangle around the normal of the
+          coarse disk's minimum-width strip. Default 18 (pi/10), range 0 to 45.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="PruningExponent"
+                            command="SetPruningExponent"
+                            label="Pruning Exponent"
+                            number_of_elements="1"
+                            default_values="0.3333333333333333">
+        <DoubleRangeDomain name="range" min="0.05" max="1"/>
+        <Documentation
+            short_help="Pruning radius exponent: radius = width^PruningExponent."
+            long_help="Centre points are pruned by decreasing width; each kept point removes the others within width^PruningExponent (feature-size units).">
+          Centre points are visited by decreasing width; each kept point removes the
+          others within a pruning radius of width^PruningExponent, in feature-size
+          units. Default 1/3 (the thesis's rule), range 0.05 to 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="FeatureSizeIterations"
+                         command="SetFeatureSizeIterations"
+                         label="Feature Size Iterations"
+                         number_of_elements="1"
+                         default_values="3"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="10"/>
+        <Documentation
+            short_help="Rounds of the feature-size estimate."
+            long_help="Rounds of the feature-size estimate, used when Feature Size is 0.">
+          Number of rounds of the feature-size estimate when Feature Size is 0 (ignored
+          otherwise). Default 3, range 1 to 10.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="PlanarityTolerance"
+                            command="SetPlanarityTolerance"
+                            label="Planarity Tolerance"
+                            number_of_elements="1"
+                            default_values="1e-06"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation
+            short_help="Largest distance from the fitted plane, relative to the diagonal."
+            long_help="Largest distance of a point from the fitted plane, relative to the bounding-box diagonal, for the input to count as planar.">
+          The input counts as planar when no point is farther from the least-squares
+          plane than this fraction of the bounding-box diagonal; otherwise the filter
+          reports an error and produces empty outputs. Default 1e-6, range 0 to 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         command="SetNumberOfThreads"
+                         label="Number Of Threads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation
+            short_help="Threads for the per-sample estimation (0 = all cores)."
+            long_help="Number of threads used to estimate the centre points; 0 uses all cores.">
+          Number of threads for the per-sample centre-point estimation; 0 (default) uses
+          all cores. The result does not depend on it. Range 0 to 1024.
+        </Documentation>
+      </IntVectorProperty>
+
+      <OutputPort index="0" name="Curves">
+        <Documentation>
+          One polyline per reconstructed curve through the selected centre points; a
+          closed curve repeats its first point id. Cell data CurveId, Closed; point data
+          SourceSampleId, Selected; field data FeatureSize, FeatureSizeEstimated,
+          NotConverged, Junctions, OpenChains.
+        </Documentation>
+      </OutputPort>
+      <OutputPort index="1" name="Center Points">
+        <Documentation>
+          Every centre point, one vertex each, with point data Width, Height,
+          InitialRadius, CoarseRadius, CoarseWidth, Normals, Tangent, Selected,
+          CoarseConverged, SourceSampleId and CurveId.
+        </Documentation>
+      </OutputPort>
+      <OutputPort index="2" name="Densified Curves">
+        <Documentation>
+          The curves of the first output with every unselected centre point inserted
+          along the edge its sample belongs to (same topology).
+        </Documentation>
+      </OutputPort>
+
+      <Hints>
+        <ShowInMenu category="Faithful"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
