@@ -1,0 +1,32 @@
+# Tests of the Python package `faithful`, in /usr/bin/python3 against the build tree
+# (PYTHONPATH is the one variable it needs) and after `cmake --install` into a prefix.
+set(faithful_build_python "${CMAKE_BINARY_DIR}/${FAITHFUL_PYTHON_PACKAGE_DIR}")
+set(faithful_python_env
+  "PYTHONPATH=${faithful_build_python}"
+  "FAITHFUL_TEST_DATA_DIR=${FAITHFUL_TEST_DATA_DIR}"
+  "FAITHFUL_BASELINE_DIR=${FAITHFUL_BASELINE_DIR}"
+  "FAITHFUL_TEST_OUTPUT_DIR=${FAITHFUL_TEST_OUTPUT_DIR}"
+  "FAITHFUL_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples")
+
+add_test(NAME Python.NoisyCurveReconstruction
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_noisy_curve_reconstruction.py")
+add_test(NAME Python.ExampleImage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py")
+add_test(NAME Python.InstalledPackage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_installed_package.py"
+    "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(Python.NoisyCurveReconstruction Python.ExampleImage Python.InstalledPackage
+  PROPERTIES ENVIRONMENT "${faithful_python_env}" TIMEOUT 600 LABELS "Python")
+# The installed-package test installs the whole build: keep it apart from the others.
+set_tests_properties(Python.InstalledPackage PROPERTIES RUN_SERIAL ON)
+
+# find_package(Faithful) from a downstream project (Examples/Cxx), against the install.
+set(faithful_downstream_args "-DVTK_DIR=${VTK_DIR}")
+if (ParaView_DIR)
+  list(APPEND faithful_downstream_args "-DParaView_DIR=${ParaView_DIR}")
+endif ()
+add_test(NAME Cxx.DownstreamFindPackage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_downstream_cxx.py"
+    "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}" ${faithful_downstream_args})
+set_tests_properties(Cxx.DownstreamFindPackage PROPERTIES
+  ENVIRONMENT "${faithful_python_env}" TIMEOUT 600 RUN_SERIAL ON LABELS "Cxx")

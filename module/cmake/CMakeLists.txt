@@ -12,5 +12,5 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${FAITHFUL_CMAKE_DIR}/FaithfulConfig.cmake"
   "${CMAKE_BINARY_DIR}/${FAITHFUL_CMAKE_DIR}/FaithfulConfigVersion.cmake"
   DESTINATION "${FAITHFUL_CMAKE_DIR}")
-export(EXPORT FaithfulTargets NAMESPACE Faithful::
-  FILE "${CMAKE_BINARY_DIR}/${FAITHFUL_CMAKE_DIR}/FaithfulTargets.cmake")
+# The targets themselves (Faithful-targets.cmake, build and install trees) are exported
+# by vtk_module_build(INSTALL_EXPORT FaithfulTargets).

@@ -1,0 +1,58 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""`from faithful import vtkNoisyCurveReconstruction` in /usr/bin/python3, on shipped data."""
+import os
+import sys
+
+from faithful import vtkNoisyCurveReconstruction
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+
+def read_points(name):
+    points = vtkPoints()
+    with open(os.path.join(os.environ["FAITHFUL_TEST_DATA_DIR"], name)) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            x, y = map(float, line.split()[:2])
+            points.InsertNextPoint(x, y, 0.0)
+    data = vtkPolyData()
+    data.SetPoints(points)
+    return data
+
+
+def main():
+    sample = read_points("three_curves_n4000_d0.005.xy")
+    f = vtkNoisyCurveReconstruction()
+    f.SetInputData(sample)
+    f.Update()
+    curves = f.GetOutput(0)
+    failures = []
+    if curves.GetNumberOfLines() != 3:
+        failures.append("expected 3 curves, got %d" % curves.GetNumberOfLines())
+    lines = curves.GetLines()
+    lines.InitTraversal()
+    from vtkmodules.vtkCommonCore import vtkIdList
+    ids = vtkIdList()
+    while lines.GetNextCell(ids):
+        if ids.GetNumberOfIds() < 4 or ids.GetId(0) != ids.GetId(ids.GetNumberOfIds() - 1):
+            failures.append("an open polyline")
+    centers = f.GetOutput(1)
+    if centers.GetNumberOfPoints() != sample.GetNumberOfPoints():
+        failures.append("one centre per sample expected")
+    for name in ("Width", "Selected", "SourceSampleId", "CoarseRadius"):
+        if centers.GetPointData().GetArray(name) is None:
+            failures.append("missing centre array " + name)
+    if not 0.4 < f.GetUsedFeatureSize() < 2.5:
+        failures.append("feature size estimate %g far from 1" % f.GetUsedFeatureSize())
+    # Parameters round-trip and clamp like every VTK property.
+    f.SetRho(0.1)
+    if f.GetRho() != 1.0:
+        failures.append("Rho is not clamped to [1, 1000]")
+    for message in failures:
+        print("FAILED:", message)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
