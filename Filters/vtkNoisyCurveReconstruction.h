@@ -48,7 +48,7 @@ public:
   ///@{
   /**
    * initial(s) is sized by the ln^(1+Omega) n nearest samples (thesis: any Omega > 0).
-   * Default 0.5.
+   * Default 1, chosen by measurement (README: smallest vertex error at n = 1e5).
    */
   vtkSetClampMacro(Omega, double, 0.01, 4.0);
   vtkGetMacro(Omega, double);
@@ -126,7 +126,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double FeatureSize = 0.0;
-  double Omega = 0.5;
+  double Omega = 1.0;
   double Rho = 5.0;
   double CoarseGrowthFactor = 1.25;
   double MaxCoarseRadius = 1.0;

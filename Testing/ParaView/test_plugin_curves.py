@@ -10,6 +10,7 @@ Checks: output port 0 ("Curves") is one closed polyline whose points all lie wit
 "Selected" point array. No rendering: pvbatch aborts on rendering without X.
 Exits 0 on success, 1 with a message on stderr otherwise.
 """
+import builtins
 import sys
 
 RADIUS = 2.0
@@ -18,6 +19,8 @@ SAMPLES = 3000
 SEED = 20261213
 
 # Runs in the data server (here: this process) as the Programmable Source's script.
+# It runs in this module's globals, where it rebinds max/abs/sum to VTK's numpy
+# algorithms: the checks below use the builtins explicitly.
 SOURCE_SCRIPT = """
 import math
 import random
@@ -70,7 +73,7 @@ def check_curves(curves):
     worst = 0.0
     for i in range(n):
         x, y, z = curves.GetPoint(i)
-        worst = max(worst, abs(math.hypot(x, y) - RADIUS), abs(z))
+        worst = builtins.max(worst, builtins.abs(math.hypot(x, y) - RADIUS), builtins.abs(z))
     # 1e-12: round-off of the plane frame only.
     check(worst <= NOISE + 1e-12,
         "port 0 (Curves): a point is %.6g from the circle of radius %g (limit %g)" % (worst, RADIUS, NOISE))
@@ -86,7 +89,7 @@ def check_centers(centers):
     check(selected is not None, "port 1 (Center Points): no \"Selected\" point array")
     check(selected.GetNumberOfTuples() == SAMPLES,
         "port 1 (Center Points): \"Selected\" has %d tuples, expected %d" % (selected.GetNumberOfTuples(), SAMPLES))
-    kept = sum(1 for i in range(SAMPLES) if selected.GetTuple1(i) != 0)
+    kept = builtins.sum(1 for i in range(SAMPLES) if selected.GetTuple1(i) != 0)
     check(kept > 0, "port 1 (Center Points): no centre point is Selected")
     return kept
 

@@ -61,14 +61,14 @@
                             command="SetOmega"
                             label="Omega"
                             number_of_elements="1"
-                            default_values="0.5">
+                            default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="4"/>
         <Documentation
             short_help="Initial neighbourhood size exponent."
             long_help="The initial disk of each sample holds its ln^(1+Omega) n nearest samples (the thesis allows any Omega &gt; 0).">
           Exponent of the initial neighbourhood: the initial disk of a sample is sized by
           its ln^(1+Omega) n nearest samples, n being the number of samples. The thesis
-          allows any Omega &gt; 0. Default 0.5, range 0.01 to 4.
+          allows any Omega &gt; 0; 1 is chosen by measurement (see README). Default 1, range 0.01 to 4.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -23,8 +23,8 @@ struct CenterPointParameters
   /// The length unit of the theory (minimum local feature size), in input units. > 0.
   double FeatureSize = 1.0;
   /// initial(s) is sized by the ln^(1+Omega) n (curves) or ln^Omega n (surfaces) nearest
-  /// samples. The thesis only asks Omega > 0.
-  double Omega = 0.5;
+  /// samples. The thesis only asks Omega > 0; 1 is the measured choice for curves.
+  double Omega = 1.0;
   /// coarse(s) stops growing once radius >= Rho * slab width (thesis: Rho >= 5).
   double Rho = 5.0;
   /// Ratio between successive radii while coarse(s) grows (> 1).

@@ -198,10 +198,21 @@ std::vector<double> DistanceToVoronoiVertices(const PointList<2>& points)
 }
 } // namespace
 
-double EstimateCurveFeatureSize(const PointList<2>& samples,
+double EstimateCurveFeatureSize(const PointList<2>& allSamples,
   const CurveReconstructionParameters& parameters, const ProgressCallback& progress,
   double progressBegin, double progressEnd)
 {
+  PointList<2> subsample;
+  const std::size_t limit = std::max<std::size_t>(1000, parameters.FeatureSizeSampleLimit);
+  if (allSamples.size() > limit)
+  {
+    const std::size_t stride = (allSamples.size() + limit - 1) / limit;
+    for (std::size_t i = 0; i < allSamples.size(); i += stride)
+    {
+      subsample.push_back(allSamples[i]);
+    }
+  }
+  const PointList<2>& samples = subsample.empty() ? allSamples : subsample;
   // The pilot unit: a tenth of the bounding-box diagonal, a scale every curve of the
   // input reaches but no thesis quantity depends on.
   Vec2 low = samples.front();
@@ -259,9 +270,10 @@ CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
   double begin = 0.0;
   if (!(unit > 0.0))
   {
-    unit = EstimateCurveFeatureSize(samples, parameters, progress, 0.0, 0.6);
+    // The estimate works on a bounded subsample: its share of the progress shrinks with n.
+    begin = samples.size() > parameters.FeatureSizeSampleLimit ? 0.2 : 0.6;
+    unit = EstimateCurveFeatureSize(samples, parameters, progress, 0.0, begin);
     estimated = true;
-    begin = 0.6;
   }
   CurveReconstructionResult result =
     ReconstructAtUnit(samples, parameters, unit, progress, begin, 1.0);

@@ -24,6 +24,9 @@ struct CurveReconstructionParameters
   double PruningExponent = 1.0 / 3.0;
   /// Rounds of the feature-size estimate when FeatureSize <= 0.
   int FeatureSizeIterations = 3;
+  /// The estimate's pilot reconstructions use at most this many samples (every k-th):
+  /// the feature size is a property of the curve, not of the sampling density.
+  std::size_t FeatureSizeSampleLimit = 20000;
 };
 
 struct CurveReconstructionResult
@@ -51,7 +54,8 @@ CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
 /// from the data, then the distance from its selected centres to the nearest Voronoi
 /// vertex of the selected centres (an approximation of the medial axis, as the thesis
 /// suggests in section 2.1), lower decile over the centres; repeated `rounds` times,
-/// each round using the previous estimate as its unit.
+/// each round using the previous estimate as its unit. Runs on at most
+/// FeatureSizeSampleLimit samples.
 double EstimateCurveFeatureSize(const PointList<2>& samples,
   const CurveReconstructionParameters& parameters, const ProgressCallback& progress = nullptr,
   double progressBegin = 0.0, double progressEnd = 1.0);
