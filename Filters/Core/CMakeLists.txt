@@ -3,6 +3,7 @@
 add_library(FaithfulCore
   Common/Parallel.cxx
   Common/PlaneFit.cxx
+  Common/HullTree2.cxx
   CenterPoints/CenterPointEstimator.cxx
   CenterPoints/CenterPointEstimator2.cxx
   CenterPoints/Pruning.cxx

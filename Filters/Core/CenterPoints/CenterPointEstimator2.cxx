@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Point estimation for curves (thesis chapter 3): strips and rectangles.
 #include "CenterPoints/EstimatorDriver.h"
+#include "Common/HullTree2.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
@@ -25,22 +26,30 @@ double InitialRadius<2>(double nearestRadius, const CenterPointParameters&)
 }
 
 template <>
-Slab<2> MinimumWidthSlab<2>(const PointList<2>& points, PointList<2>& hullOut)
+struct NeighbourhoodIndex<2> : HullTree2
 {
+  explicit NeighbourhoodIndex(const PointList<2>& samples)
+    : HullTree2(samples)
+  {
+  }
+};
+
+template <>
+Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, double radius)
+{
+  // The strip of a point set is the strip of its convex hull: the tree hands over the
+  // hulls of the nodes inside the disk and the points of the leaves its boundary cuts.
+  thread_local PointList<2> candidates;
   thread_local std::vector<Kernel::Point_2> input;
   thread_local std::vector<Kernel::Point_2> hull;
+  index.DiskHullCandidates(center, radius, candidates);
   input.clear();
   hull.clear();
-  for (const Vec2& p : points)
+  for (const Vec2& p : candidates)
   {
     input.emplace_back(p.x(), p.y());
   }
   CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
-  hullOut.clear();
-  for (const auto& p : hull)
-  {
-    hullOut.emplace_back(p.x(), p.y());
-  }
   Slab<2> slab;
   if (hull.size() < 2)
   {
@@ -50,7 +59,7 @@ Slab<2> MinimumWidthSlab<2>(const PointList<2>& points, PointList<2>& hullOut)
   if (hull.size() == 2)
   {
     // Collinear samples: a strip of width zero along their line.
-    const Vec2 along = hullOut[1] - hullOut[0];
+    const Vec2 along(hull[1].x() - hull[0].x(), hull[1].y() - hull[0].y());
     slab.Normal = Vec2(-along.y(), along.x()).normalized();
     slab.Width = 0.0;
     return slab;
@@ -69,80 +78,45 @@ Slab<2> MinimumWidthSlab<2>(const PointList<2>& points, PointList<2>& hullOut)
   return slab;
 }
 
-namespace
-{
-struct RectangleExtent
-{
-  double Low = 0.0;
-  double High = 0.0;
-  std::uint32_t Count = 0;
-  double Height() const { return this->High - this->Low; }
-};
-} // namespace
-
 template <>
-void RefineNeighbourhood<2>(
-  const PointList<2>& localPoints, const CenterPointParameters& parameters, CenterPoint<2>& point)
+void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
+  const CenterPointParameters& parameters, CenterPoint<2>& point)
 {
   // candidate(s, theta): the slab through s of width min(sqrt(radius(initial)),
   // radius(coarse)/3) whose direction makes angle theta with the strip normal N_s;
   // rectangle(s, theta) bounds the samples in candidate ∩ coarse along that direction.
+  const double unit = parameters.FeatureSize;
   const double width = std::min(std::sqrt(point.InitialRadius), point.CoarseRadius / 3.0);
-  const double half = 0.5 * width;
+  const double half = 0.5 * width * unit;
+  const double radius = point.CoarseRadius * unit;
   const Vec2 n = point.Normal;
   const Vec2 t(-n.y(), n.x());
   const double maxTilt = parameters.MaxTilt;
-
-  // Samples that no candidate of the tilt range can hold are dropped once.
-  thread_local std::vector<Vec2> frame; // (along N_s, along T_s)
-  frame.clear();
-  const double cosMax = std::cos(maxTilt);
-  const double sinMax = std::sin(maxTilt);
-  for (const Vec2& p : localPoints)
-  {
-    const double a = p.dot(n);
-    const double b = p.dot(t);
-    if (std::abs(b) * cosMax - std::abs(a) * sinMax <= half)
-    {
-      frame.emplace_back(a, b);
-    }
-  }
+  auto direction = [&](double theta) { return Vec2(std::cos(theta) * n + std::sin(theta) * t); };
+  // The extremes of one tilt are the likeliest extremes of the next: they seed the search.
+  PointList<2> seeds;
   auto extent = [&](double theta) {
-    const double c = std::cos(theta);
-    const double sn = std::sin(theta);
-    RectangleExtent e;
-    e.Low = std::numeric_limits<double>::infinity();
-    e.High = -std::numeric_limits<double>::infinity();
-    for (const Vec2& q : frame)
+    const HullTree2::Extent e = index.SlabExtent(s, radius, direction(theta), half, seeds);
+    if (!e.Empty())
     {
-      const double across = -q.x() * sn + q.y() * c;
-      if (std::abs(across) <= half)
-      {
-        const double along = q.x() * c + q.y() * sn;
-        e.Low = std::min(e.Low, along);
-        e.High = std::max(e.High, along);
-        ++e.Count;
-      }
-    }
-    if (e.Count == 0)
-    {
-      e.Low = e.High = 0.0;
+      seeds = { e.LowPoint, e.HighPoint };
     }
     return e;
   };
+  auto height = [](const HullTree2::Extent& e) { return e.Empty() ? 0.0 : e.High - e.Low; };
 
   // height(theta) is piecewise smooth with jumps where samples enter or leave the slab:
   // scan a uniform grid of tilts, then narrow the best bracket by golden sections.
   constexpr int gridSteps = 32;
   constexpr int goldenSteps = 24;
   double bestTheta = 0.0;
-  RectangleExtent best = extent(0.0);
+  HullTree2::Extent best = extent(0.0);
   const double step = 2.0 * maxTilt / gridSteps;
-  for (int i = 0; i <= gridSteps; ++i)
+  for (int i = 0; i <= gridSteps && maxTilt > 0.0; ++i)
   {
     const double theta = -maxTilt + i * step;
-    const RectangleExtent e = extent(theta);
-    if (e.Height() < best.Height())
+    const HullTree2::Extent e = extent(theta);
+    if (height(e) < height(best))
     {
       best = e;
       bestTheta = theta;
@@ -153,21 +127,21 @@ void RefineNeighbourhood<2>(
   const double golden = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - golden * (hi - lo);
   double x2 = lo + golden * (hi - lo);
-  RectangleExtent e1 = extent(x1);
-  RectangleExtent e2 = extent(x2);
-  for (int i = 0; i < goldenSteps; ++i)
+  HullTree2::Extent e1 = extent(x1);
+  HullTree2::Extent e2 = extent(x2);
+  for (int i = 0; i < goldenSteps && maxTilt > 0.0; ++i)
   {
-    if (e1.Height() < best.Height())
+    if (height(e1) < height(best))
     {
       best = e1;
       bestTheta = x1;
     }
-    if (e2.Height() < best.Height())
+    if (height(e2) < height(best))
     {
       best = e2;
       bestTheta = x2;
     }
-    if (e1.Height() <= e2.Height())
+    if (height(e1) <= height(e2))
     {
       hi = x2;
       x2 = x1;
@@ -184,12 +158,12 @@ void RefineNeighbourhood<2>(
       e2 = extent(x2);
     }
   }
-  const Vec2 axis = std::cos(bestTheta) * n + std::sin(bestTheta) * t;
+  const Vec2 axis = direction(bestTheta);
   point.Normal = axis;
   point.Width = width;
-  point.Height = best.Height();
-  point.RefinedCount = best.Count;
-  point.Center = axis * (0.5 * (best.Low + best.High));
+  point.Height = height(best) / unit;
+  point.RefinedCount = index.SlabCount(s, radius, axis, half);
+  point.Center = best.Empty() ? Vec2::Zero() : Vec2(axis * (0.5 * (best.Low + best.High) / unit));
 }
 } // namespace detail
 

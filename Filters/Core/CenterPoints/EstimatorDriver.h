@@ -27,27 +27,34 @@ struct Slab
   bool Valid = false; // false when the points do not span a line (all coincide)
 };
 
-/// All lengths in feature-size units, points relative to the sample s.
+/// The dimension's search structure over the samples (2D: HullTree2).
+template <int D>
+struct NeighbourhoodIndex;
+
+/// Radius of initial(s) from the k-nearest radius, both in feature-size units.
 template <int D>
 double InitialRadius(double nearestRadius, const CenterPointParameters& parameters);
-/// Thinnest slab holding `points`; `hull` receives the vertices of their convex hull.
+
+/// Thinnest slab holding the samples within `radius` of `center` (input units).
 template <int D>
-Slab<D> MinimumWidthSlab(const PointList<D>& points, PointList<D>& hull);
+Slab<D> DiskSlab(const NeighbourhoodIndex<D>& index, const Vec<D>& center, double radius);
+
+/// refined(s) from coarse(s): on entry `point` holds InitialRadius, CoarseRadius and the
+/// slab Normal in feature-size units; on return Center (relative to s), Normal, Width,
+/// Height, RefinedCount, still in feature-size units.
 template <int D>
-void RefineNeighbourhood(const PointList<D>& localPoints, const CenterPointParameters& parameters,
-  CenterPoint<D>& point);
+void RefineNeighbourhood(const NeighbourhoodIndex<D>& index, const Vec<D>& s,
+  const CenterPointParameters& parameters, CenterPoint<D>& point);
 
 /// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
 /// result in feature-size units relative to s.
 template <int D>
-void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t s,
-  std::size_t initialCount, const CenterPointParameters& parameters, CenterPoint<D>& point)
+void EstimateOne(const KdTree<D>& tree, const NeighbourhoodIndex<D>& index,
+  const PointList<D>& samples, std::size_t s, std::size_t initialCount,
+  const CenterPointParameters& parameters, CenterPoint<D>& point)
 {
   thread_local std::vector<std::uint32_t> ids;
   thread_local std::vector<double> squaredDistances;
-  thread_local PointList<D> local;      // samples in coarse(s), relative to s
-  thread_local PointList<D> candidates; // hull of the previous disk + the new samples
-  thread_local PointList<D> hull;
   const double unit = parameters.FeatureSize;
   const Vec<D>& origin = samples[s];
 
@@ -63,37 +70,21 @@ void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t
   double bestRadius = radius;
   Slab<D> bestSlab;
   point.CoarseConverged = false;
-  local.clear();
-  hull.clear();
-  double previousRadius = -1.0;
   // Growth by CoarseGrowth from smallestRadius reaches any MaxCoarseRadius in far fewer
   // steps than this; the bound only guards against a non-terminating loop.
   for (int step = 0; step < 10000; ++step)
   {
-    // The hull of a growing disk is the hull of the previous hull and the samples of the
-    // new annulus, so each step only adds the annulus.
-    tree.WithinRadius(origin, radius * unit, ids);
-    candidates = hull;
-    const double previous2 = previousRadius < 0.0 ? -1.0 : previousRadius * previousRadius;
-    for (const std::uint32_t id : ids)
-    {
-      const Vec<D> q = (samples[id] - origin) / unit;
-      if (q.squaredNorm() > previous2)
-      {
-        local.push_back(q);
-        candidates.push_back(q);
-      }
-    }
-    const Slab<D> slab = MinimumWidthSlab<D>(candidates, hull);
+    const Slab<D> slab = DiskSlab<D>(index, origin, radius * unit);
     if (slab.Valid)
     {
-      const double ratio =
-        slab.Width > 0.0 ? radius / slab.Width : std::numeric_limits<double>::infinity();
+      const double width = slab.Width / unit;
+      const double ratio = width > 0.0 ? radius / width : std::numeric_limits<double>::infinity();
       if (ratio > bestRatio)
       {
         bestRatio = ratio;
         bestRadius = radius;
         bestSlab = slab;
+        bestSlab.Width = width;
       }
       if (ratio >= parameters.Rho)
       {
@@ -111,16 +102,7 @@ void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t
     {
       break;
     }
-    previousRadius = radius;
     radius = std::min(radius * parameters.CoarseGrowth, maxRadius);
-  }
-  if (bestRadius < radius)
-  {
-    // Back to the disk of the best ratio.
-    const double best2 = bestRadius * bestRadius;
-    local.erase(std::remove_if(local.begin(), local.end(),
-                  [&](const Vec<D>& q) { return q.squaredNorm() > best2; }),
-      local.end());
   }
   point.CoarseRadius = bestRadius;
   point.CoarseWidth = bestSlab.Width;
@@ -131,10 +113,10 @@ void EstimateOne(const KdTree<D>& tree, const PointList<D>& samples, std::size_t
     point.Center = Vec<D>::Zero();
     point.Width = 0.0;
     point.Height = 0.0;
-    point.RefinedCount = static_cast<std::uint32_t>(local.size());
+    point.RefinedCount = 0;
     return;
   }
-  RefineNeighbourhood<D>(local, parameters, point);
+  RefineNeighbourhood<D>(index, origin, parameters, point);
 }
 
 template <int D>
@@ -148,6 +130,7 @@ std::vector<CenterPoint<D>> Estimate(const PointList<D>& samples,
     return result;
   }
   const KdTree<D> tree(samples);
+  const NeighbourhoodIndex<D> index(samples);
   const std::size_t initialCount =
     std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega));
   const double unit = parameters.FeatureSize;
@@ -155,7 +138,7 @@ std::vector<CenterPoint<D>> Estimate(const PointList<D>& samples,
     samples.size(),
     [&](std::size_t s) {
       CenterPoint<D>& point = result[s];
-      EstimateOne<D>(tree, samples, s, initialCount, parameters, point);
+      EstimateOne<D>(tree, index, samples, s, initialCount, parameters, point);
       // Back to input units.
       point.Center = samples[s] + unit * point.Center;
       point.InitialRadius *= unit;

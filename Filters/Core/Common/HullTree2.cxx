@@ -1,0 +1,288 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "Common/HullTree2.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <numeric>
+
+namespace faithful
+{
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+std::array<Vec2, 4> Corners(const Vec2& low, const Vec2& high)
+{
+  return { low, Vec2(high.x(), low.y()), high, Vec2(low.x(), high.y()) };
+}
+
+/// Squared distance from c to the box (0 inside).
+double BoxDistance2(const Vec2& c, const Vec2& low, const Vec2& high)
+{
+  const Vec2 d = (low - c).cwiseMax(c - high).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+
+/// Squared distance from c to the farthest box corner.
+double BoxFarthest2(const Vec2& c, const Vec2& low, const Vec2& high)
+{
+  const Vec2 d = (c - low).cwiseAbs().cwiseMax((high - c).cwiseAbs());
+  return d.squaredNorm();
+}
+
+/// Range of <p - c, a> over the box: its centre's value plus or minus the half-extents
+/// weighted by |a|.
+void BoxRange(const Vec2& c, const Vec2& a, const Vec2& low, const Vec2& high, double& lo, double& hi)
+{
+  const double middle = (0.5 * (low + high) - c).dot(a);
+  const double spread = 0.5 * ((high - low).cwiseProduct(a.cwiseAbs())).sum();
+  lo = middle - spread;
+  hi = middle + spread;
+}
+} // namespace
+
+HullTree2::HullTree2(const PointList<2>& points, std::uint32_t leafSize)
+  : Points(points)
+  , LeafSize(std::max<std::uint32_t>(2, leafSize))
+{
+  this->Order.resize(points.size());
+  std::iota(this->Order.begin(), this->Order.end(), 0u);
+  this->Nodes.reserve(2 * points.size() / this->LeafSize + 2);
+  if (!points.empty())
+  {
+    this->Build(0, static_cast<std::uint32_t>(points.size()));
+  }
+}
+
+std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
+{
+  const std::int32_t index = static_cast<std::int32_t>(this->Nodes.size());
+  this->Nodes.emplace_back();
+  Vec2 low = this->Points[this->Order[begin]];
+  Vec2 high = low;
+  for (std::uint32_t i = begin; i < end; ++i)
+  {
+    low = low.cwiseMin(this->Points[this->Order[i]]);
+    high = high.cwiseMax(this->Points[this->Order[i]]);
+  }
+  std::int32_t left = -1, right = -1;
+  std::vector<Kernel::Point_2> input;
+  if (end - begin > this->LeafSize)
+  {
+    const int axis = (high - low).x() >= (high - low).y() ? 0 : 1;
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
+      [&](std::uint32_t a, std::uint32_t b) { return this->Points[a][axis] < this->Points[b][axis]; });
+    left = this->Build(begin, middle);
+    right = this->Build(middle, end);
+    // The hull of a node is the hull of its children's hulls.
+    for (const std::int32_t child : { left, right })
+    {
+      for (std::uint32_t h = this->Nodes[child].HullBegin; h < this->Nodes[child].HullEnd; ++h)
+      {
+        input.emplace_back(this->Hulls[h].x(), this->Hulls[h].y());
+      }
+    }
+  }
+  else
+  {
+    for (std::uint32_t i = begin; i < end; ++i)
+    {
+      const Vec2& p = this->Points[this->Order[i]];
+      input.emplace_back(p.x(), p.y());
+    }
+  }
+  std::vector<Kernel::Point_2> hull;
+  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
+  Node& node = this->Nodes[index];
+  node.Low = low;
+  node.High = high;
+  node.Begin = begin;
+  node.End = end;
+  node.Left = left;
+  node.Right = right;
+  node.HullBegin = static_cast<std::uint32_t>(this->Hulls.size());
+  for (const auto& p : hull)
+  {
+    this->Hulls.emplace_back(p.x(), p.y());
+  }
+  this->Nodes[index].HullEnd = static_cast<std::uint32_t>(this->Hulls.size());
+  return index;
+}
+
+void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const
+{
+  out.clear();
+  if (this->Nodes.empty())
+  {
+    return;
+  }
+  const double r2 = r * r;
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    if (BoxDistance2(c, node.Low, node.High) > r2)
+    {
+      continue;
+    }
+    if (BoxFarthest2(c, node.Low, node.High) <= r2)
+    {
+      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+    }
+    else if (node.Left < 0)
+    {
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const Vec2& p = this->Points[this->Order[i]];
+        if ((p - c).squaredNorm() <= r2)
+        {
+          out.push_back(p);
+        }
+      }
+    }
+    else
+    {
+      stack[top++] = node.Left;
+      stack[top++] = node.Right;
+    }
+  }
+}
+
+HullTree2::Extent HullTree2::SlabExtent(
+  const Vec2& c, double r, const Vec2& d, double half, const PointList<2>& seeds) const
+{
+  Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    Vec2::Zero(), Vec2::Zero() };
+  auto consider = [&e](const Vec2& p, double v) {
+    if (v < e.Low)
+    {
+      e.Low = v;
+      e.LowPoint = p;
+    }
+    if (v > e.High)
+    {
+      e.High = v;
+      e.HighPoint = p;
+    }
+  };
+  if (this->Nodes.empty())
+  {
+    return e;
+  }
+  const Vec2 t(-d.y(), d.x());
+  const double r2 = r * r;
+  // Points known to lie in the region start the bounds, so whole subtrees are pruned.
+  for (const Vec2& p : seeds)
+  {
+    const Vec2 q = p - c;
+    if (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half)
+    {
+      consider(p, q.dot(d));
+    }
+  }
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    if (BoxDistance2(c, node.Low, node.High) > r2)
+    {
+      continue;
+    }
+    double acrossLow, acrossHigh, alongLow, alongHigh;
+    BoxRange(c, t, node.Low, node.High, acrossLow, acrossHigh);
+    if (acrossLow > half || acrossHigh < -half)
+    {
+      continue;
+    }
+    BoxRange(c, d, node.Low, node.High, alongLow, alongHigh);
+    // Branch and bound: nothing in this box can widen the extent.
+    if (alongLow >= e.Low && alongHigh <= e.High)
+    {
+      continue;
+    }
+    const bool inside = BoxFarthest2(c, node.Low, node.High) <= r2 && acrossLow >= -half && acrossHigh <= half;
+    if (inside)
+    {
+      for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
+      {
+        consider(this->Hulls[h], (this->Hulls[h] - c).dot(d));
+      }
+    }
+    else if (node.Left < 0)
+    {
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const Vec2& p = this->Points[this->Order[i]];
+        const Vec2 q = p - c;
+        if (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half)
+        {
+          consider(p, q.dot(d));
+        }
+      }
+    }
+    else
+    {
+      stack[top++] = node.Left;
+      stack[top++] = node.Right;
+    }
+  }
+  return e;
+}
+
+std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
+{
+  std::uint32_t count = 0;
+  if (this->Nodes.empty())
+  {
+    return count;
+  }
+  const Vec2 t(-d.y(), d.x());
+  const double r2 = r * r;
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    if (BoxDistance2(c, node.Low, node.High) > r2)
+    {
+      continue;
+    }
+    double acrossLow, acrossHigh;
+    BoxRange(c, t, node.Low, node.High, acrossLow, acrossHigh);
+    if (acrossLow > half || acrossHigh < -half)
+    {
+      continue;
+    }
+    if (BoxFarthest2(c, node.Low, node.High) <= r2 && acrossLow >= -half && acrossHigh <= half)
+    {
+      count += node.End - node.Begin;
+    }
+    else if (node.Left < 0)
+    {
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const Vec2 q = this->Points[this->Order[i]] - c;
+        count += (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half) ? 1 : 0;
+      }
+    }
+    else
+    {
+      stack[top++] = node.Left;
+      stack[top++] = node.Right;
+    }
+  }
+  return count;
+}
+} // namespace faithful

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A k-d tree over planar points whose nodes keep the convex hull of their points, so
+// that questions about the samples inside a disk or a rectangle touch only the hulls
+// of the nodes inside it and the points of the few leaves its boundary crosses:
+//   - DiskHullCandidates: a small point set with the same convex hull as the samples in
+//     a disk (the minimum-width strip of a disk needs only that hull);
+//   - Extent: lowest and highest projection on a direction of the samples inside
+//     disk ∩ slab, by branch and bound on the node hulls.
+// Both are exact: they return what a scan of every point would.
+#pragma once
+
+#include "Common/Geometry.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace faithful
+{
+class HullTree2
+{
+public:
+  explicit HullTree2(const PointList<2>& points, std::uint32_t leafSize = 16);
+
+  /// Points whose convex hull is the convex hull of the points within distance r of c.
+  void DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const;
+
+  struct Extent
+  {
+    double Low;
+    double High;
+    Vec2 LowPoint;  // a sample where Low is reached
+    Vec2 HighPoint; // a sample where High is reached
+    bool Empty() const { return this->Low > this->High; }
+  };
+  /// Range of <p - c, d> over the points p with |p - c| <= r and |<p - c, t>| <= half,
+  /// t = d rotated by +90 degrees (d is a unit vector). `seeds` are hints (points that
+  /// may lie in the region, e.g. the extremes of a nearby query): they only speed it up.
+  Extent SlabExtent(const Vec2& c, double r, const Vec2& d, double half,
+    const PointList<2>& seeds = {}) const;
+
+  /// Number of points with |p - c| <= r and |<p - c, t>| <= half.
+  std::uint32_t SlabCount(const Vec2& c, double r, const Vec2& d, double half) const;
+
+private:
+  struct Node
+  {
+    Vec2 Low, High;              // bounding box
+    std::uint32_t Begin, End;    // range in Order
+    std::uint32_t HullBegin, HullEnd;
+    std::int32_t Left = -1, Right = -1;
+  };
+  std::int32_t Build(std::uint32_t begin, std::uint32_t end);
+
+  const PointList<2>& Points;
+  std::uint32_t LeafSize;
+  std::vector<std::uint32_t> Order;
+  std::vector<Node> Nodes;
+  PointList<2> Hulls;
+};
+} // namespace faithful
