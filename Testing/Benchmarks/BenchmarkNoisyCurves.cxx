@@ -386,9 +386,9 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples)
     Evaluate(truth, centers, *outputs[k], {}, row);
     if (row.Topology)
     {
-      char note[64];
-      std::snprintf(note, sizeof(note), "feature size %.3f%s", result.FeatureSize,
-        result.FeatureSizeEstimated ? " (estimated)" : "");
+      char note[96];
+      std::snprintf(note, sizeof(note), "feature size %.3f%s, %zu not converged", result.FeatureSize,
+        result.FeatureSizeEstimated ? " (estimated)" : "", result.NotConverged);
       Copy(row.Note, sizeof(row.Note), note);
     }
   }

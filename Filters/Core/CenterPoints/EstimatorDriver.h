@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace faithful
 {
@@ -48,18 +49,63 @@ void RefineNeighbourhood(const NeighbourhoodIndex<D>& index, const Vec<D>& s,
 
 /// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
 /// result in feature-size units relative to s.
+/// Samples every `Stride`-th, for a guess of k-nearest radii (see KthNearestDistance).
 template <int D>
-void EstimateOne(const KdTree<D>& tree, const NeighbourhoodIndex<D>& index,
-  const PointList<D>& samples, std::size_t s, std::size_t initialCount,
-  const CenterPointParameters& parameters, CenterPoint<D>& point)
+struct SparseSample
+{
+  SparseSample(const PointList<D>& samples, std::size_t stride)
+    : Stride(std::max<std::size_t>(1, stride))
+  {
+    for (std::size_t i = 0; i < samples.size(); i += this->Stride)
+    {
+      this->Points.push_back(samples[i]);
+    }
+    this->Tree = std::make_unique<KdTree<D>>(this->Points);
+  }
+  std::size_t Stride;
+  PointList<D> Points;
+  std::unique_ptr<KdTree<D>> Tree;
+};
+
+/// Exact distance from q to its k-th nearest sample (q counts when it is a sample).
+/// A k-nearest query with large k costs O(k) per candidate in the tree; instead the
+/// radius is guessed from the (k / stride)-th neighbour in the sparse sample, all
+/// samples within 1.5 times that are gathered, and the k-th distance is selected.
+template <int D>
+double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, const Vec<D>& q, std::size_t k)
 {
   thread_local std::vector<std::uint32_t> ids;
   thread_local std::vector<double> squaredDistances;
+  if (sparse.Stride == 1 || k <= 2 * sparse.Stride)
+  {
+    tree.Nearest(q, k, ids, squaredDistances);
+    return std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
+  }
+  sparse.Tree->Nearest(q, (k + sparse.Stride - 1) / sparse.Stride, ids, squaredDistances);
+  double radius = 1.5 * std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
+  for (int attempt = 0; attempt < 64 && radius > 0.0 && std::isfinite(radius); ++attempt)
+  {
+    tree.SquaredDistancesWithin(q, radius, squaredDistances);
+    if (squaredDistances.size() >= k)
+    {
+      std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
+      return std::sqrt(squaredDistances[k - 1]);
+    }
+    radius *= 2.0;
+  }
+  tree.Nearest(q, k, ids, squaredDistances);
+  return std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
+}
+
+template <int D>
+void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const NeighbourhoodIndex<D>& index,
+  const PointList<D>& samples, std::size_t s, std::size_t initialCount,
+  const CenterPointParameters& parameters, CenterPoint<D>& point)
+{
   const double unit = parameters.FeatureSize;
   const Vec<D>& origin = samples[s];
 
-  tree.Nearest(origin, initialCount, ids, squaredDistances);
-  const double nearest = std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back()) / unit;
+  const double nearest = KthNearestDistance(tree, sparse, origin, initialCount) / unit;
   point.InitialRadius = InitialRadius<D>(nearest, parameters);
 
   // Coincident samples give a zero k-nearest radius; the disk must still grow.
@@ -133,12 +179,14 @@ std::vector<CenterPoint<D>> Estimate(const PointList<D>& samples,
   const NeighbourhoodIndex<D> index(samples);
   const std::size_t initialCount =
     std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega));
+  // About 16 sparse neighbours per guess.
+  const SparseSample<D> sparse(samples, initialCount / 16);
   const double unit = parameters.FeatureSize;
   ParallelFor(
     samples.size(),
     [&](std::size_t s) {
       CenterPoint<D>& point = result[s];
-      EstimateOne<D>(tree, index, samples, s, initialCount, parameters, point);
+      EstimateOne<D>(tree, sparse, index, samples, s, initialCount, parameters, point);
       // Back to input units.
       point.Center = samples[s] + unit * point.Center;
       point.InitialRadius *= unit;

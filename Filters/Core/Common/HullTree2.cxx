@@ -17,28 +17,25 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-std::array<Vec2, 4> Corners(const Vec2& low, const Vec2& high)
-{
-  return { low, Vec2(high.x(), low.y()), high, Vec2(low.x(), high.y()) };
-}
-
 /// Squared distance from c to the box (0 inside).
-double BoxDistance2(const Vec2& c, const Vec2& low, const Vec2& high)
+inline double BoxDistance2(const Vec2& c, const Vec2& low, const Vec2& high)
 {
-  const Vec2 d = (low - c).cwiseMax(c - high).cwiseMax(0.0);
-  return d.squaredNorm();
+  const double dx = std::max({ low.x() - c.x(), c.x() - high.x(), 0.0 });
+  const double dy = std::max({ low.y() - c.y(), c.y() - high.y(), 0.0 });
+  return dx * dx + dy * dy;
 }
 
 /// Squared distance from c to the farthest box corner.
-double BoxFarthest2(const Vec2& c, const Vec2& low, const Vec2& high)
+inline double BoxFarthest2(const Vec2& c, const Vec2& low, const Vec2& high)
 {
-  const Vec2 d = (c - low).cwiseAbs().cwiseMax((high - c).cwiseAbs());
-  return d.squaredNorm();
+  const double dx = std::max(std::abs(c.x() - low.x()), std::abs(high.x() - c.x()));
+  const double dy = std::max(std::abs(c.y() - low.y()), std::abs(high.y() - c.y()));
+  return dx * dx + dy * dy;
 }
 
 /// Range of <p - c, a> over the box: its centre's value plus or minus the half-extents
 /// weighted by |a|.
-void BoxRange(const Vec2& c, const Vec2& a, const Vec2& low, const Vec2& high, double& lo, double& hi)
+inline void BoxRange(const Vec2& c, const Vec2& a, const Vec2& low, const Vec2& high, double& lo, double& hi)
 {
   const double middle = (0.5 * (low + high) - c).dot(a);
   const double spread = 0.5 * ((high - low).cwiseProduct(a.cwiseAbs())).sum();

@@ -48,6 +48,19 @@ public:
     }
   }
 
+  /// Squared distances of the points within distance r of q, in no particular order.
+  void SquaredDistancesWithin(const Vec<D>& q, double r, std::vector<double>& squaredDistances) const
+  {
+    thread_local std::vector<std::pair<std::uint32_t, double>> matches;
+    matches.clear();
+    this->Index.radiusSearch(q.data(), r * r * (1.0 + 1e-12), matches, nanoflann::SearchParams(32, 0.f, false));
+    squaredDistances.clear();
+    for (const auto& m : matches)
+    {
+      squaredDistances.push_back(m.second);
+    }
+  }
+
   std::size_t Size() const { return this->Cloud.Points->size(); }
 
 private:
