@@ -68,7 +68,11 @@ int TestNoisyCurveReconstruction(int, char*[])
     failures += !Check(filter->GetUsedFeatureSize() > 0.4 && filter->GetUsedFeatureSize() < 2.5,
       "estimated feature size near 1");
     failures += faithful_test::CompareWithBaseline(curves, "NoisyCurves_ThreeCurves_Curves");
-    failures += faithful_test::CompareWithBaseline(centers, "NoisyCurves_ThreeCurves_Centers");
+    // Height and Width come from a golden-section search over tilts: last-digit changes
+    // in the arithmetic move them by ~1e-8 of their range.
+    faithful_test::Tolerance centerTolerance;
+    centerTolerance.Value = 1e-5;
+    failures += faithful_test::CompareWithBaseline(centers, "NoisyCurves_ThreeCurves_Centers", centerTolerance);
     failures += faithful_test::CompareWithBaseline(dense, "NoisyCurves_ThreeCurves_Densified");
   }
   {

@@ -120,7 +120,7 @@ void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) c
   {
     return;
   }
-  const double r2 = r * r;
+  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
@@ -176,7 +176,7 @@ HullTree2::Extent HullTree2::SlabExtent(
     return e;
   }
   const Vec2 t(-d.y(), d.x());
-  const double r2 = r * r;
+  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
   // Points known to lie in the region start the bounds, so whole subtrees are pruned.
   for (const Vec2& p : seeds)
   {
@@ -245,7 +245,7 @@ std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, doubl
     return count;
   }
   const Vec2 t(-d.y(), d.x());
-  const double r2 = r * r;
+  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
