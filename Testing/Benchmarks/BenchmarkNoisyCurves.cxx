@@ -328,19 +328,9 @@ void Evaluate(const CurveSet& truth, const PointList2& points, const std::vector
   row.MeanVertexDistance = row.Vertices ? sum / row.Vertices : 0.0;
   // Output -> curve also along the segments (same 1e-3 step as CoverageDistance): an
   // edge between two good vertices can still cut across a gap.
-  for (const Polyline& line : lines)
+  for (const Vec2& p : faithful::testing::DensePolylinePoints(points, lines))
   {
-    const std::size_t m = line.Ids.size();
-    for (std::size_t k = 0; k + (line.Closed ? 0 : 1) < m; ++k)
-    {
-      const Vec2 a = points[line.Ids[k]];
-      const Vec2 b = points[line.Ids[(k + 1) % m]];
-      const int steps = 1 + static_cast<int>((b - a).norm() / 1e-3);
-      for (int s = 1; s < steps; ++s)
-      {
-        row.OutputToCurve = std::max(row.OutputToCurve, truth.Distance(a + (b - a) * (double(s) / steps)));
-      }
-    }
+    row.OutputToCurve = std::max(row.OutputToCurve, truth.Distance(p));
   }
   row.CurveToOutput = truth.CoverageDistance(points, lines);
   row.Polylines = lines.size();

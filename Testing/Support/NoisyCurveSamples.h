@@ -47,6 +47,28 @@ inline ParametricCurve Flower(Vec2 center, double radius, double amplitude, int 
   } };
 }
 
+/// Points along every segment of the polylines, at most `step` apart.
+inline PointList<2> DensePolylinePoints(
+  const PointList<2>& points, const std::vector<Polyline>& lines, double step = 1e-3)
+{
+  PointList<2> dense;
+  for (const Polyline& line : lines)
+  {
+    const std::size_t m = line.Ids.size();
+    for (std::size_t k = 0; k + (line.Closed ? 0 : 1) < m; ++k)
+    {
+      const Vec2 a = points[line.Ids[k]];
+      const Vec2 b = points[line.Ids[(k + 1) % m]];
+      const int steps = 1 + static_cast<int>((b - a).norm() / step);
+      for (int s = 0; s < steps; ++s)
+      {
+        dense.push_back(a + (b - a) * (double(s) / steps));
+      }
+    }
+  }
+  return dense;
+}
+
 /// A set of closed curves, tabulated finely: positions, normals, curvature radii.
 class CurveSet
 {
@@ -180,21 +202,7 @@ public:
   /// Largest distance from the true curves to a polyline set (one-sided, curve -> output).
   double CoverageDistance(const PointList<2>& points, const std::vector<Polyline>& lines) const
   {
-    PointList<2> dense;
-    for (const Polyline& line : lines)
-    {
-      const std::size_t m = line.Ids.size();
-      for (std::size_t k = 0; k + (line.Closed ? 0 : 1) < m; ++k)
-      {
-        const Vec2 a = points[line.Ids[k]];
-        const Vec2 b = points[line.Ids[(k + 1) % m]];
-        const int steps = 1 + static_cast<int>((b - a).norm() / 1e-3);
-        for (int s = 0; s < steps; ++s)
-        {
-          dense.push_back(a + (b - a) * (double(s) / steps));
-        }
-      }
-    }
+    const PointList<2> dense = DensePolylinePoints(points, lines);
     if (dense.empty())
     {
       return 1e300;

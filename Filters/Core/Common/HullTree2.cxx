@@ -154,97 +154,17 @@ void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) c
   }
 }
 
-HullTree2::Extent HullTree2::SlabExtent(
-  const Vec2& c, double r, const Vec2& d, double half, const PointList<2>& seeds) const
+/// Depth-first walk over the nodes that meet disk(c, r) ∩ {|<p - c, t>| <= half}.
+/// prune(node) may skip a node that meets the region; inside(node) receives nodes wholly
+/// in the region, point(p) the points of the leaves the region's boundary crosses.
+template <class Prune, class Inside, class Point>
+void HullTree2::VisitSlab(const Vec2& c, double r, const Vec2& t, double half, Prune&& prune,
+  Inside&& inside, Point&& point) const
 {
-  Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-    Vec2::Zero(), Vec2::Zero() };
-  auto consider = [&e](const Vec2& p, double v) {
-    if (v < e.Low)
-    {
-      e.Low = v;
-      e.LowPoint = p;
-    }
-    if (v > e.High)
-    {
-      e.High = v;
-      e.HighPoint = p;
-    }
-  };
   if (this->Nodes.empty())
   {
-    return e;
+    return;
   }
-  const Vec2 t(-d.y(), d.x());
-  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
-  // Points known to lie in the region start the bounds, so whole subtrees are pruned.
-  for (const Vec2& p : seeds)
-  {
-    const Vec2 q = p - c;
-    if (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half)
-    {
-      consider(p, q.dot(d));
-    }
-  }
-  std::int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const Node& node = this->Nodes[stack[--top]];
-    if (BoxDistance2(c, node.Low, node.High) > r2)
-    {
-      continue;
-    }
-    double acrossLow, acrossHigh, alongLow, alongHigh;
-    BoxRange(c, t, node.Low, node.High, acrossLow, acrossHigh);
-    if (acrossLow > half || acrossHigh < -half)
-    {
-      continue;
-    }
-    BoxRange(c, d, node.Low, node.High, alongLow, alongHigh);
-    // Branch and bound: nothing in this box can widen the extent.
-    if (alongLow >= e.Low && alongHigh <= e.High)
-    {
-      continue;
-    }
-    const bool inside = BoxFarthest2(c, node.Low, node.High) <= r2 && acrossLow >= -half && acrossHigh <= half;
-    if (inside)
-    {
-      for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
-      {
-        consider(this->Hulls[h], (this->Hulls[h] - c).dot(d));
-      }
-    }
-    else if (node.Left < 0)
-    {
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
-      {
-        const Vec2& p = this->Points[this->Order[i]];
-        const Vec2 q = p - c;
-        if (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half)
-        {
-          consider(p, q.dot(d));
-        }
-      }
-    }
-    else
-    {
-      stack[top++] = node.Left;
-      stack[top++] = node.Right;
-    }
-  }
-  return e;
-}
-
-std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
-{
-  std::uint32_t count = 0;
-  if (this->Nodes.empty())
-  {
-    return count;
-  }
-  const Vec2 t(-d.y(), d.x());
   const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
   std::int32_t stack[128];
   int top = 0;
@@ -258,20 +178,24 @@ std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, doubl
     }
     double acrossLow, acrossHigh;
     BoxRange(c, t, node.Low, node.High, acrossLow, acrossHigh);
-    if (acrossLow > half || acrossHigh < -half)
+    if (acrossLow > half || acrossHigh < -half || prune(node))
     {
       continue;
     }
     if (BoxFarthest2(c, node.Low, node.High) <= r2 && acrossLow >= -half && acrossHigh <= half)
     {
-      count += node.End - node.Begin;
+      inside(node);
     }
     else if (node.Left < 0)
     {
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
       {
-        const Vec2 q = this->Points[this->Order[i]] - c;
-        count += (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half) ? 1 : 0;
+        const Vec2& p = this->Points[this->Order[i]];
+        const Vec2 q = p - c;
+        if (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half)
+        {
+          point(p);
+        }
       }
     }
     else
@@ -280,6 +204,60 @@ std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, doubl
       stack[top++] = node.Right;
     }
   }
+}
+
+HullTree2::Extent HullTree2::SlabExtent(
+  const Vec2& c, double r, const Vec2& d, double half, const PointList<2>& seeds) const
+{
+  Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+    Vec2::Zero(), Vec2::Zero() };
+  auto consider = [&](const Vec2& p) {
+    const double v = (p - c).dot(d);
+    if (v < e.Low)
+    {
+      e.Low = v;
+      e.LowPoint = p;
+    }
+    if (v > e.High)
+    {
+      e.High = v;
+      e.HighPoint = p;
+    }
+  };
+  const Vec2 t(-d.y(), d.x());
+  const double r2 = r * r * (1.0 + 1e-12);
+  // Points known to lie in the region start the bounds, so whole subtrees are pruned.
+  for (const Vec2& p : seeds)
+  {
+    if ((p - c).squaredNorm() <= r2 && std::abs((p - c).dot(t)) <= half)
+    {
+      consider(p);
+    }
+  }
+  this->VisitSlab(
+    c, r, t, half,
+    [&](const Node& node) {
+      // Branch and bound: nothing in this box can widen the extent.
+      double alongLow, alongHigh;
+      BoxRange(c, d, node.Low, node.High, alongLow, alongHigh);
+      return alongLow >= e.Low && alongHigh <= e.High;
+    },
+    [&](const Node& node) {
+      for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
+      {
+        consider(this->Hulls[h]);
+      }
+    },
+    consider);
+  return e;
+}
+
+std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
+{
+  std::uint32_t count = 0;
+  this->VisitSlab(
+    c, r, Vec2(-d.y(), d.x()), half, [](const Node&) { return false; },
+    [&](const Node& node) { count += node.End - node.Begin; }, [&](const Vec2&) { ++count; });
   return count;
 }
 } // namespace faithful

@@ -50,6 +50,9 @@ private:
     std::int32_t Left = -1, Right = -1;
   };
   std::int32_t Build(std::uint32_t begin, std::uint32_t end);
+  template <class Prune, class Inside, class Point>
+  void VisitSlab(const Vec2& c, double r, const Vec2& t, double half, Prune&& prune,
+    Inside&& inside, Point&& point) const;
 
   const PointList<2>& Points;
   std::uint32_t LeafSize;

@@ -222,13 +222,40 @@ double EstimateCurveFeatureSize(const PointList<2>& allSamples,
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
   }
-  double unit = 0.1 * (high - low).norm();
-  const int rounds = std::max(1, parameters.FeatureSizeIterations);
+  const double diagonal = (high - low).norm();
+  double unit = 0.1 * diagonal;
+  // A unit is trusted only if its reconstruction is a set of closed curves. The Voronoi
+  // estimate of a jagged (too fine) reconstruction is smaller still, so an unchecked
+  // iteration would run away towards the noise; an unclean pilot instead falls back to
+  // the last clean unit, or doubles the unit when there is none yet.
+  double lastClean = 0.0;
+  double settled = 0.0; // a unit accepted because the estimate returned to it
+  auto settledOn = [&](double u) { return u == settled; };
+  constexpr int maxDoublings = 4;
+  const int rounds = std::max(1, parameters.FeatureSizeIterations) + maxDoublings;
+  int doublings = 0;
   for (int round = 0; round < rounds; ++round)
   {
     const double span = (progressEnd - progressBegin) / rounds;
     const CurveReconstructionResult pilot = ReconstructAtUnit(samples, parameters, unit, progress,
       progressBegin + round * span, progressBegin + (round + 1) * span);
+    const bool clean =
+      !pilot.Curves.empty() && pilot.Graph.Junctions == 0 && pilot.Graph.OpenChains == 0;
+    if (!clean)
+    {
+      if (lastClean > 0.0)
+      {
+        unit = lastClean;
+        break;
+      }
+      if (++doublings > maxDoublings || 2.0 * unit > diagonal)
+      {
+        break;
+      }
+      unit *= 2.0;
+      continue;
+    }
+    lastClean = unit;
     PointList<2> selected;
     for (const std::uint32_t s : pilot.Pruning.Selected)
     {
@@ -248,12 +275,18 @@ double EstimateCurveFeatureSize(const PointList<2>& allSamples,
     }
     // One round moves the unit by at most a factor 10, so a poor pilot cannot run away.
     const double next = std::clamp(estimate, unit / 10.0, unit * 10.0);
-    const bool settled = std::abs(next - unit) < 0.05 * unit;
-    unit = next;
-    if (settled)
+    if (std::abs(next - unit) < 0.05 * unit)
     {
+      unit = next;
+      settled = next;
       break;
     }
+    unit = next;
+  }
+  // The rounds ran out on an untried unit: keep the last one that was seen to work.
+  if (lastClean > 0.0 && unit != lastClean && !settledOn(unit))
+  {
+    unit = lastClean;
   }
   return unit;
 }

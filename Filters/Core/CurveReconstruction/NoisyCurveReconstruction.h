@@ -53,9 +53,11 @@ CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
 /// Estimate of the minimum local feature size: a pilot reconstruction at a unit taken
 /// from the data, then the distance from its selected centres to the nearest Voronoi
 /// vertex of the selected centres (an approximation of the medial axis, as the thesis
-/// suggests in section 2.1), lower decile over the centres; repeated `rounds` times,
-/// each round using the previous estimate as its unit. Runs on at most
-/// FeatureSizeSampleLimit samples.
+/// suggests in section 2.1), lower decile over the centres; repeated up to
+/// FeatureSizeIterations times, each round using the previous estimate as its unit.
+/// A unit is kept only if its pilot is a set of closed curves (no junction, no open
+/// chain): an unclean pilot falls back to the last clean unit, or doubles the unit (at
+/// most 4 times) while there is none. Runs on at most FeatureSizeSampleLimit samples.
 double EstimateCurveFeatureSize(const PointList<2>& samples,
   const CurveReconstructionParameters& parameters, const ProgressCallback& progress = nullptr,
   double progressBegin = 0.0, double progressEnd = 1.0);
