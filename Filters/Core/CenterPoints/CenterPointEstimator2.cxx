@@ -93,13 +93,28 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   const Vec2 t(-n.y(), n.x());
   const double maxTilt = parameters.MaxTilt;
   auto direction = [&](double theta) { return Vec2(std::cos(theta) * n + std::sin(theta) * t); };
-  // The extremes of one tilt are the likeliest extremes of the next: they seed the search.
-  PointList<2> seeds;
+  // The samples that can bound any tilted rectangle, once, in the frame (N_s, T_s).
+  thread_local PointList<2> candidates;
+  thread_local PointList<2> frame;
+  index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates);
+  frame.clear();
+  for (const Vec2& p : candidates)
+  {
+    frame.emplace_back((p - s).dot(n), (p - s).dot(t));
+  }
   auto extent = [&](double theta) {
-    const HullTree2::Extent e = index.SlabExtent(s, radius, direction(theta), half, seeds);
-    if (!e.Empty())
+    const double c = std::cos(theta);
+    const double sn = std::sin(theta);
+    HullTree2::Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+      Vec2::Zero(), Vec2::Zero() };
+    for (const Vec2& q : frame)
     {
-      seeds = { e.LowPoint, e.HighPoint };
+      if (std::abs(q.y() * c - q.x() * sn) <= half)
+      {
+        const double along = q.x() * c + q.y() * sn;
+        e.Low = std::min(e.Low, along);
+        e.High = std::max(e.High, along);
+      }
     }
     return e;
   };

@@ -206,6 +206,66 @@ void HullTree2::VisitSlab(const Vec2& c, double r, const Vec2& t, double half, P
   }
 }
 
+void HullTree2::TiltedSlabCandidates(
+  const Vec2& c, double r, const Vec2& n, double half, double maxTilt, PointList<2>& out) const
+{
+  out.clear();
+  if (this->Nodes.empty())
+  {
+    return;
+  }
+  // With a = <q - c, n>, b = <q - c, t0>: q is in the slab tilted by theta iff
+  // |b cos(theta) - a sin(theta)| <= half, so it is in some slab only if
+  // |b| cos(maxTilt) - |a| sin(maxTilt) <= half, and in all of them if
+  // |a| sin(maxTilt) + |b| <= half.
+  const Vec2 t0(-n.y(), n.x());
+  const double cosMax = std::cos(maxTilt);
+  const double sinMax = std::sin(maxTilt);
+  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const Node& node = this->Nodes[stack[--top]];
+    if (BoxDistance2(c, node.Low, node.High) > r2)
+    {
+      continue;
+    }
+    double aLow, aHigh, bLow, bHigh;
+    BoxRange(c, n, node.Low, node.High, aLow, aHigh);
+    BoxRange(c, t0, node.Low, node.High, bLow, bHigh);
+    const double maxA = std::max(std::abs(aLow), std::abs(aHigh));
+    const double maxB = std::max(std::abs(bLow), std::abs(bHigh));
+    const double minB = (bLow <= 0.0 && bHigh >= 0.0) ? 0.0 : std::min(std::abs(bLow), std::abs(bHigh));
+    if (minB * cosMax - maxA * sinMax > half)
+    {
+      continue;
+    }
+    if (BoxFarthest2(c, node.Low, node.High) <= r2 && maxA * sinMax + maxB <= half)
+    {
+      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+    }
+    else if (node.Left < 0)
+    {
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const Vec2& p = this->Points[this->Order[i]];
+        const Vec2 q = p - c;
+        if (q.squaredNorm() <= r2 && std::abs(q.dot(t0)) * cosMax - std::abs(q.dot(n)) * sinMax <= half)
+        {
+          out.push_back(p);
+        }
+      }
+    }
+    else
+    {
+      stack[top++] = node.Left;
+      stack[top++] = node.Right;
+    }
+  }
+}
+
 HullTree2::Extent HullTree2::SlabExtent(
   const Vec2& c, double r, const Vec2& d, double half, const PointList<2>& seeds) const
 {

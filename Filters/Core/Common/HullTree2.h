@@ -38,6 +38,13 @@ public:
   Extent SlabExtent(const Vec2& c, double r, const Vec2& d, double half,
     const PointList<2>& seeds = {}) const;
 
+  /// Points that hold the extent of every slab of SlabExtent whose direction is within
+  /// maxTilt of n: the hull vertices of nodes inside disk(c, r) and inside all those
+  /// slabs, and the points of the other nodes that lie in the disk and in some slab.
+  /// Scanning them gives exactly what SlabExtent gives, for every such direction.
+  void TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
+    PointList<2>& out) const;
+
   /// Number of points with |p - c| <= r and |<p - c, t>| <= half.
   std::uint32_t SlabCount(const Vec2& c, double r, const Vec2& d, double half) const;
 
