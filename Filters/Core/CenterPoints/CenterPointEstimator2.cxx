@@ -105,8 +105,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   auto extent = [&](double theta) {
     const double c = std::cos(theta);
     const double sn = std::sin(theta);
-    HullTree2::Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-      Vec2::Zero(), Vec2::Zero() };
+    HullTree2::Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
     for (const Vec2& q : frame)
     {
       if (std::abs(q.y() * c - q.x() * sn) <= half)

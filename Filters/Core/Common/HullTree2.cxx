@@ -155,11 +155,11 @@ void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) c
 }
 
 /// Depth-first walk over the nodes that meet disk(c, r) ∩ {|<p - c, t>| <= half}.
-/// prune(node) may skip a node that meets the region; inside(node) receives nodes wholly
-/// in the region, point(p) the points of the leaves the region's boundary crosses.
-template <class Prune, class Inside, class Point>
-void HullTree2::VisitSlab(const Vec2& c, double r, const Vec2& t, double half, Prune&& prune,
-  Inside&& inside, Point&& point) const
+/// inside(node) receives nodes wholly in the region, point(p) the points of the leaves
+/// the region's boundary crosses.
+template <class Inside, class Point>
+void HullTree2::VisitSlab(
+  const Vec2& c, double r, const Vec2& t, double half, Inside&& inside, Point&& point) const
 {
   if (this->Nodes.empty())
   {
@@ -178,7 +178,7 @@ void HullTree2::VisitSlab(const Vec2& c, double r, const Vec2& t, double half, P
     }
     double acrossLow, acrossHigh;
     BoxRange(c, t, node.Low, node.High, acrossLow, acrossHigh);
-    if (acrossLow > half || acrossHigh < -half || prune(node))
+    if (acrossLow > half || acrossHigh < -half)
     {
       continue;
     }
@@ -266,58 +266,11 @@ void HullTree2::TiltedSlabCandidates(
   }
 }
 
-HullTree2::Extent HullTree2::SlabExtent(
-  const Vec2& c, double r, const Vec2& d, double half, const PointList<2>& seeds) const
-{
-  Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-    Vec2::Zero(), Vec2::Zero() };
-  auto consider = [&](const Vec2& p) {
-    const double v = (p - c).dot(d);
-    if (v < e.Low)
-    {
-      e.Low = v;
-      e.LowPoint = p;
-    }
-    if (v > e.High)
-    {
-      e.High = v;
-      e.HighPoint = p;
-    }
-  };
-  const Vec2 t(-d.y(), d.x());
-  const double r2 = r * r * (1.0 + 1e-12);
-  // Points known to lie in the region start the bounds, so whole subtrees are pruned.
-  for (const Vec2& p : seeds)
-  {
-    if ((p - c).squaredNorm() <= r2 && std::abs((p - c).dot(t)) <= half)
-    {
-      consider(p);
-    }
-  }
-  this->VisitSlab(
-    c, r, t, half,
-    [&](const Node& node) {
-      // Branch and bound: nothing in this box can widen the extent.
-      double alongLow, alongHigh;
-      BoxRange(c, d, node.Low, node.High, alongLow, alongHigh);
-      return alongLow >= e.Low && alongHigh <= e.High;
-    },
-    [&](const Node& node) {
-      for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
-      {
-        consider(this->Hulls[h]);
-      }
-    },
-    consider);
-  return e;
-}
-
 std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
 {
   std::uint32_t count = 0;
   this->VisitSlab(
-    c, r, Vec2(-d.y(), d.x()), half, [](const Node&) { return false; },
-    [&](const Node& node) { count += node.End - node.Begin; }, [&](const Vec2&) { ++count; });
+    c, r, Vec2(-d.y(), d.x()), half, [&](const Node& node) { count += node.End - node.Begin; }, [&](const Vec2&) { ++count; });
   return count;
 }
 } // namespace faithful

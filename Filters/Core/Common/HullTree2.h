@@ -4,8 +4,8 @@
 // of the nodes inside it and the points of the few leaves its boundary crosses:
 //   - DiskHullCandidates: a small point set with the same convex hull as the samples in
 //     a disk (the minimum-width strip of a disk needs only that hull);
-//   - Extent: lowest and highest projection on a direction of the samples inside
-//     disk ∩ slab, by branch and bound on the node hulls.
+//   - TiltedSlabCandidates: the few samples that bound, along its direction, the samples
+//     inside disk ∩ slab for every slab tilted within a given angle of a direction.
 // Both are exact: they return what a scan of every point would.
 #pragma once
 
@@ -24,24 +24,19 @@ public:
   /// Points whose convex hull is the convex hull of the points within distance r of c.
   void DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const;
 
+  /// Lowest and highest projection of a point set on a direction.
   struct Extent
   {
     double Low;
     double High;
-    Vec2 LowPoint;  // a sample where Low is reached
-    Vec2 HighPoint; // a sample where High is reached
     bool Empty() const { return this->Low > this->High; }
   };
-  /// Range of <p - c, d> over the points p with |p - c| <= r and |<p - c, t>| <= half,
-  /// t = d rotated by +90 degrees (d is a unit vector). `seeds` are hints (points that
-  /// may lie in the region, e.g. the extremes of a nearby query): they only speed it up.
-  Extent SlabExtent(const Vec2& c, double r, const Vec2& d, double half,
-    const PointList<2>& seeds = {}) const;
 
-  /// Points that hold the extent of every slab of SlabExtent whose direction is within
+  /// Points that hold the extent (range of <p - c, d> over the points p with
+  /// |p - c| <= r and |<p - c, perp(d)>| <= half) of every slab whose direction d is within
   /// maxTilt of n: the hull vertices of nodes inside disk(c, r) and inside all those
   /// slabs, and the points of the other nodes that lie in the disk and in some slab.
-  /// Scanning them gives exactly what SlabExtent gives, for every such direction.
+  /// Scanning them gives the exact extent for every such direction.
   void TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
     PointList<2>& out) const;
 
@@ -57,9 +52,9 @@ private:
     std::int32_t Left = -1, Right = -1;
   };
   std::int32_t Build(std::uint32_t begin, std::uint32_t end);
-  template <class Prune, class Inside, class Point>
-  void VisitSlab(const Vec2& c, double r, const Vec2& t, double half, Prune&& prune,
-    Inside&& inside, Point&& point) const;
+  template <class Inside, class Point>
+  void VisitSlab(
+    const Vec2& c, double r, const Vec2& t, double half, Inside&& inside, Point&& point) const;
 
   const PointList<2>& Points;
   std::uint32_t LeafSize;
