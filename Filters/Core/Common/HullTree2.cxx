@@ -113,53 +113,14 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
   return index;
 }
 
-void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const
-{
-  out.clear();
-  if (this->Nodes.empty())
-  {
-    return;
-  }
-  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
-  std::int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const Node& node = this->Nodes[stack[--top]];
-    if (BoxDistance2(c, node.Low, node.High) > r2)
-    {
-      continue;
-    }
-    if (BoxFarthest2(c, node.Low, node.High) <= r2)
-    {
-      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
-    }
-    else if (node.Left < 0)
-    {
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
-      {
-        const Vec2& p = this->Points[this->Order[i]];
-        if ((p - c).squaredNorm() <= r2)
-        {
-          out.push_back(p);
-        }
-      }
-    }
-    else
-    {
-      stack[top++] = node.Left;
-      stack[top++] = node.Right;
-    }
-  }
-}
-
-/// Depth-first walk over the nodes that meet disk(c, r) ∩ {|<p - c, t>| <= half}.
-/// inside(node) receives nodes wholly in the region, point(p) the points of the leaves
-/// the region's boundary crosses.
-template <class Inside, class Point>
-void HullTree2::VisitSlab(
-  const Vec2& c, double r, const Vec2& t, double half, Inside&& inside, Point&& point) const
+/// Depth-first walk over the nodes that meet disk(c, r) ∩ R for a convex region R:
+/// classify(node) tells whether the node's box is outside R, inside it, or crosses it;
+/// contains(q) whether q - c (a point, relative to c) is in R. inside(node) receives
+/// the nodes wholly in disk ∩ R, point(p) the points of the leaves their boundary
+/// crosses that lie in disk ∩ R.
+template <class Classify, class Contains, class Inside, class Point>
+void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains,
+  Inside&& inside, Point&& point) const
 {
   if (this->Nodes.empty())
   {
@@ -176,13 +137,12 @@ void HullTree2::VisitSlab(
     {
       continue;
     }
-    double acrossLow, acrossHigh;
-    BoxRange(c, t, node.Low, node.High, acrossLow, acrossHigh);
-    if (acrossLow > half || acrossHigh < -half)
+    const Region region = classify(node);
+    if (region == Region::Outside)
     {
       continue;
     }
-    if (BoxFarthest2(c, node.Low, node.High) <= r2 && acrossLow >= -half && acrossHigh <= half)
+    if (region == Region::Inside && BoxFarthest2(c, node.Low, node.High) <= r2)
     {
       inside(node);
     }
@@ -192,7 +152,7 @@ void HullTree2::VisitSlab(
       {
         const Vec2& p = this->Points[this->Order[i]];
         const Vec2 q = p - c;
-        if (q.squaredNorm() <= r2 && std::abs(q.dot(t)) <= half)
+        if (q.squaredNorm() <= r2 && contains(q))
         {
           point(p);
         }
@@ -206,14 +166,21 @@ void HullTree2::VisitSlab(
   }
 }
 
+void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const
+{
+  out.clear();
+  this->Walk(
+    c, r, [](const Node&) { return Region::Inside; }, [](const Vec2&) { return true; },
+    [&](const Node& node) {
+      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+    },
+    [&](const Vec2& p) { out.push_back(p); });
+}
+
 void HullTree2::TiltedSlabCandidates(
   const Vec2& c, double r, const Vec2& n, double half, double maxTilt, PointList<2>& out) const
 {
   out.clear();
-  if (this->Nodes.empty())
-  {
-    return;
-  }
   // With a = <q - c, n>, b = <q - c, t0>: q is in the slab tilted by theta iff
   // |b cos(theta) - a sin(theta)| <= half, so it is in some slab only if
   // |b| cos(maxTilt) - |a| sin(maxTilt) <= half, and in all of them if
@@ -221,56 +188,47 @@ void HullTree2::TiltedSlabCandidates(
   const Vec2 t0(-n.y(), n.x());
   const double cosMax = std::cos(maxTilt);
   const double sinMax = std::sin(maxTilt);
-  const double r2 = r * r * (1.0 + 1e-12); // closed disk, robust to the rounding of r
-  std::int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const Node& node = this->Nodes[stack[--top]];
-    if (BoxDistance2(c, node.Low, node.High) > r2)
-    {
-      continue;
-    }
-    double aLow, aHigh, bLow, bHigh;
-    BoxRange(c, n, node.Low, node.High, aLow, aHigh);
-    BoxRange(c, t0, node.Low, node.High, bLow, bHigh);
-    const double maxA = std::max(std::abs(aLow), std::abs(aHigh));
-    const double maxB = std::max(std::abs(bLow), std::abs(bHigh));
-    const double minB = (bLow <= 0.0 && bHigh >= 0.0) ? 0.0 : std::min(std::abs(bLow), std::abs(bHigh));
-    if (minB * cosMax - maxA * sinMax > half)
-    {
-      continue;
-    }
-    if (BoxFarthest2(c, node.Low, node.High) <= r2 && maxA * sinMax + maxB <= half)
-    {
-      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
-    }
-    else if (node.Left < 0)
-    {
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+  this->Walk(
+    c, r,
+    [&](const Node& node) {
+      double aLow, aHigh, bLow, bHigh;
+      BoxRange(c, n, node.Low, node.High, aLow, aHigh);
+      BoxRange(c, t0, node.Low, node.High, bLow, bHigh);
+      const double maxA = std::max(std::abs(aLow), std::abs(aHigh));
+      const double maxB = std::max(std::abs(bLow), std::abs(bHigh));
+      const double minB =
+        (bLow <= 0.0 && bHigh >= 0.0) ? 0.0 : std::min(std::abs(bLow), std::abs(bHigh));
+      if (minB * cosMax - maxA * sinMax > half)
       {
-        const Vec2& p = this->Points[this->Order[i]];
-        const Vec2 q = p - c;
-        if (q.squaredNorm() <= r2 && std::abs(q.dot(t0)) * cosMax - std::abs(q.dot(n)) * sinMax <= half)
-        {
-          out.push_back(p);
-        }
+        return Region::Outside;
       }
-    }
-    else
-    {
-      stack[top++] = node.Left;
-      stack[top++] = node.Right;
-    }
-  }
+      return maxA * sinMax + maxB <= half ? Region::Inside : Region::Crosses;
+    },
+    [&](const Vec2& q) { return std::abs(q.dot(t0)) * cosMax - std::abs(q.dot(n)) * sinMax <= half; },
+    [&](const Node& node) {
+      // Every point of the node is in every tilted slab: its extremes are hull vertices.
+      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+    },
+    [&](const Vec2& p) { out.push_back(p); });
 }
 
 std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
 {
+  const Vec2 t(-d.y(), d.x());
   std::uint32_t count = 0;
-  this->VisitSlab(
-    c, r, Vec2(-d.y(), d.x()), half, [&](const Node& node) { count += node.End - node.Begin; }, [&](const Vec2&) { ++count; });
+  this->Walk(
+    c, r,
+    [&](const Node& node) {
+      double low, high;
+      BoxRange(c, t, node.Low, node.High, low, high);
+      if (low > half || high < -half)
+      {
+        return Region::Outside;
+      }
+      return (low >= -half && high <= half) ? Region::Inside : Region::Crosses;
+    },
+    [&](const Vec2& q) { return std::abs(q.dot(t)) <= half; },
+    [&](const Node& node) { count += node.End - node.Begin; }, [&](const Vec2&) { ++count; });
   return count;
 }
 } // namespace faithful

@@ -52,9 +52,15 @@ private:
     std::int32_t Left = -1, Right = -1;
   };
   std::int32_t Build(std::uint32_t begin, std::uint32_t end);
-  template <class Inside, class Point>
-  void VisitSlab(
-    const Vec2& c, double r, const Vec2& t, double half, Inside&& inside, Point&& point) const;
+  enum class Region
+  {
+    Outside,
+    Inside,
+    Crosses
+  };
+  template <class Classify, class Contains, class Inside, class Point>
+  void Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains, Inside&& inside,
+    Point&& point) const;
 
   const PointList<2>& Points;
   std::uint32_t LeafSize;
