@@ -2,8 +2,9 @@
 // The dimension-independent part of point estimation: initial and coarse neighbourhoods
 // and the parallel loop. Included only by the per-dimension translation units
 // (CenterPointEstimator2.cxx, ...), which provide the geometry that differs with D:
+//   NeighbourhoodIndex<D>   search structure over the samples (2D: HullTree2);
 //   InitialRadius<D>        radius of initial(s) from the k-nearest radius;
-//   MinimumWidthSlab<D>     thinnest slab holding a point set;
+//   DiskSlab<D>             thinnest slab holding the samples in a disk (ball);
 //   RefineNeighbourhood<D>  refined(s) and its centre.
 #pragma once
 
@@ -47,8 +48,6 @@ template <int D>
 void RefineNeighbourhood(const NeighbourhoodIndex<D>& index, const Vec<D>& s,
   const CenterPointParameters& parameters, CenterPoint<D>& point);
 
-/// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
-/// result in feature-size units relative to s.
 /// Samples every `Stride`-th, for a guess of k-nearest radii (see KthNearestDistance).
 template <int D>
 struct SparseSample
@@ -97,6 +96,8 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
   return std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
 }
 
+/// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
+/// result in feature-size units relative to s.
 template <int D>
 void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const NeighbourhoodIndex<D>& index,
   const PointList<D>& samples, std::size_t s, std::size_t initialCount,
