@@ -88,5 +88,15 @@ int TestNoisyCurveReconstruction(int, char*[])
       "the apple silhouette is one closed curve");
     failures += faithful_test::CompareWithBaseline(filter->GetOutput(0), "NoisyCurves_Apple_Curves");
   }
+  {
+    // The same silhouette with every default: the feature-size estimate must reject the
+    // jagged pilot reconstructions (it doubles the unit until the pilot is closed).
+    auto input = faithful_test::ReadPointFile("apple_2percent_noise.txt");
+    vtkNew<vtkNoisyCurveReconstruction> filter;
+    filter->SetInputData(input);
+    filter->Update();
+    failures += !Check(filter->GetOutput(0)->GetNumberOfLines() == 1 && AllClosed(filter->GetOutput(0)),
+      "with defaults, the apple silhouette is one closed curve");
+  }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
