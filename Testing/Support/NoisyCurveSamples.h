@@ -114,6 +114,10 @@ public:
     this->Tree = std::make_unique<KdTree<2>>(this->Dense);
   }
 
+  // The k-d tree points into Dense: a copy or a move would leave it dangling.
+  CurveSet(const CurveSet&) = delete;
+  CurveSet& operator=(const CurveSet&) = delete;
+
   std::size_t NumberOfCurves() const { return this->Tables.size(); }
 
   /// n samples, density proportional to 1/lfs over all curves, normal noise in [-delta, delta].
