@@ -4,6 +4,11 @@ add_library(FaithfulCore
   Common/Parallel.cxx
   Common/PlaneFit.cxx
   Common/HullTree2.cxx
+  Common/TriangleMesh.cxx
+  RestrictedDelaunay/ImplicitSurfaceOracle.cxx
+  RestrictedDelaunay/TriangleMeshOracle.cxx
+  LipschitzMesher/LipschitzRadius.cxx
+  LipschitzMesher/ChewMesher.cxx
   CenterPoints/CenterPointEstimator.cxx
   CenterPoints/CenterPointEstimator2.cxx
   CenterPoints/Pruning.cxx

@@ -3,7 +3,8 @@ find_package(GTest REQUIRED)
 add_executable(FaithfulCoreTests
   TestCenterPoints.cxx
   TestNNCrust.cxx
-  TestCurveReconstruction.cxx)
+  TestCurveReconstruction.cxx
+  TestChewMesher.cxx)
 target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core GTest::gtest_main)
 include(GoogleTest)

@@ -1,0 +1,362 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "Common/TriangleMesh.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+namespace faithful
+{
+namespace
+{
+using EdgeKey = std::uint64_t;
+
+EdgeKey MakeEdge(std::uint32_t a, std::uint32_t b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<EdgeKey>(a) << 32) | b;
+}
+
+/// For every undirected edge, the triangles that have it.
+std::unordered_map<EdgeKey, std::vector<std::uint32_t>> EdgeTriangles(
+  const std::vector<Triangle>& triangles)
+{
+  std::unordered_map<EdgeKey, std::vector<std::uint32_t>> edges;
+  edges.reserve(triangles.size() * 2);
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  {
+    const Triangle& tri = triangles[t];
+    for (int i = 0; i < 3; ++i)
+    {
+      if (tri[i] != tri[(i + 1) % 3])
+      {
+        edges[MakeEdge(tri[i], tri[(i + 1) % 3])].push_back(t);
+      }
+    }
+  }
+  return edges;
+}
+
+struct UnionFind
+{
+  std::vector<std::uint32_t> Parent;
+  explicit UnionFind(std::size_t n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), 0u);
+  }
+  std::uint32_t Find(std::uint32_t x)
+  {
+    while (this->Parent[x] != x)
+    {
+      x = this->Parent[x] = this->Parent[this->Parent[x]];
+    }
+    return x;
+  }
+  void Join(std::uint32_t a, std::uint32_t b) { this->Parent[this->Find(a)] = this->Find(b); }
+};
+
+/// +1 if triangle t traverses the directed edge a->b, -1 if b->a.
+int Direction(const Triangle& t, std::uint32_t a, std::uint32_t b)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    if (t[i] == a && t[(i + 1) % 3] == b)
+    {
+      return 1;
+    }
+    if (t[i] == b && t[(i + 1) % 3] == a)
+    {
+      return -1;
+    }
+  }
+  return 0;
+}
+} // namespace
+
+MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
+{
+  MeshTopology topology;
+  const auto edges = EdgeTriangles(triangles);
+  std::uint32_t maxVertex = 0;
+  for (const Triangle& t : triangles)
+  {
+    maxVertex = std::max({ maxVertex, t[0], t[1], t[2] });
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+    {
+      ++topology.DegenerateTriangles;
+    }
+  }
+  std::vector<char> used(triangles.empty() ? 0 : maxVertex + 1, 0);
+  for (const Triangle& t : triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  topology.Vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
+  topology.Edges = edges.size();
+  UnionFind triangleSets(triangles.size());
+  for (const auto& [key, incident] : edges)
+  {
+    if (incident.size() == 1)
+    {
+      ++topology.BoundaryEdges;
+    }
+    else if (incident.size() > 2)
+    {
+      ++topology.NonManifoldEdges;
+    }
+    for (std::size_t i = 1; i < incident.size(); ++i)
+    {
+      triangleSets.Join(incident[0], incident[i]);
+    }
+    if (incident.size() == 2)
+    {
+      const auto a = static_cast<std::uint32_t>(key >> 32);
+      const auto b = static_cast<std::uint32_t>(key & 0xffffffffu);
+      if (Direction(triangles[incident[0]], a, b) == Direction(triangles[incident[1]], a, b))
+      {
+        topology.Orientable = false; // only "consistently oriented" here; refined below
+      }
+    }
+  }
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  {
+    topology.Components += triangleSets.Find(t) == t ? 1 : 0;
+  }
+  topology.EulerCharacteristic = static_cast<long>(topology.Vertices) -
+    static_cast<long>(topology.Edges) + static_cast<long>(triangles.size());
+
+  // A vertex is manifold when its triangles form one fan: the link edges (opposite the
+  // vertex) are connected. Count link components per vertex with a union-find on triangles.
+  std::vector<std::vector<std::uint32_t>> vertexTriangles(used.size());
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  {
+    for (std::uint32_t v : triangles[t])
+    {
+      vertexTriangles[v].push_back(t);
+    }
+  }
+  for (std::uint32_t v = 0; v < vertexTriangles.size(); ++v)
+  {
+    const auto& fan = vertexTriangles[v];
+    if (fan.size() < 2)
+    {
+      continue;
+    }
+    std::map<std::uint32_t, std::vector<std::size_t>> byNeighbour;
+    for (std::size_t i = 0; i < fan.size(); ++i)
+    {
+      for (std::uint32_t w : triangles[fan[i]])
+      {
+        if (w != v)
+        {
+          byNeighbour[w].push_back(i);
+        }
+      }
+    }
+    UnionFind local(fan.size());
+    for (const auto& [w, list] : byNeighbour)
+    {
+      for (std::size_t i = 1; i < list.size(); ++i)
+      {
+        local.Join(static_cast<std::uint32_t>(list[0]), static_cast<std::uint32_t>(list[i]));
+      }
+    }
+    std::size_t fans = 0;
+    for (std::uint32_t i = 0; i < fan.size(); ++i)
+    {
+      fans += local.Find(i) == i ? 1 : 0;
+    }
+    topology.NonManifoldVertices += fans > 1 ? 1 : 0;
+  }
+  if (!topology.Orientable)
+  {
+    std::vector<Triangle> copy = triangles;
+    std::vector<std::uint32_t> component;
+    topology.Orientable = OrientConsistently(copy, component);
+  }
+  return topology;
+}
+
+bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component)
+{
+  const auto edges = EdgeTriangles(triangles);
+  const std::uint32_t unset = ~0u;
+  component.assign(triangles.size(), unset);
+  bool orientable = true;
+  std::vector<std::uint32_t> stack;
+  std::uint32_t next = 0;
+  for (std::uint32_t seed = 0; seed < triangles.size(); ++seed)
+  {
+    if (component[seed] != unset)
+    {
+      continue;
+    }
+    component[seed] = next;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const std::uint32_t t = stack.back();
+      stack.pop_back();
+      for (int i = 0; i < 3; ++i)
+      {
+        const std::uint32_t a = triangles[t][i], b = triangles[t][(i + 1) % 3];
+        if (a == b)
+        {
+          continue;
+        }
+        const auto& incident = edges.at(MakeEdge(a, b));
+        for (std::uint32_t u : incident)
+        {
+          if (u == t)
+          {
+            continue;
+          }
+          if (component[u] == unset)
+          {
+            component[u] = next;
+            // Across a manifold edge the neighbour must run b->a; flip it otherwise.
+            if (incident.size() == 2 && Direction(triangles[u], a, b) == 1)
+            {
+              std::swap(triangles[u][0], triangles[u][1]);
+            }
+            stack.push_back(u);
+          }
+          else if (incident.size() == 2 && Direction(triangles[u], a, b) == 1)
+          {
+            orientable = false;
+          }
+        }
+      }
+    }
+    ++next;
+  }
+  return orientable;
+}
+
+PointList<3> TriangleNormals(const TriangleMesh& mesh)
+{
+  PointList<3> normals(mesh.Triangles.size(), Vec3::Zero());
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    const Vec3 n = (mesh.Points[tri[1]] - mesh.Points[tri[0]]).cross(mesh.Points[tri[2]] - mesh.Points[tri[0]]);
+    const double norm = n.norm();
+    if (norm > 0.0)
+    {
+      normals[t] = n / norm;
+    }
+  }
+  return normals;
+}
+
+PointList<3> VertexNormals(const TriangleMesh& mesh)
+{
+  PointList<3> normals(mesh.Points.size(), Vec3::Zero());
+  for (const Triangle& tri : mesh.Triangles)
+  {
+    // The unnormalised cross product weighs each triangle by twice its area.
+    const Vec3 n = (mesh.Points[tri[1]] - mesh.Points[tri[0]]).cross(mesh.Points[tri[2]] - mesh.Points[tri[0]]);
+    for (std::uint32_t v : tri)
+    {
+      normals[v] += n;
+    }
+  }
+  for (Vec3& n : normals)
+  {
+    const double norm = n.norm();
+    n = norm > 0.0 ? Vec3(n / norm) : Vec3::Zero();
+  }
+  return normals;
+}
+
+std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
+{
+  using K = CGAL::Epick;
+  using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t,
+    CGAL::Box_intersection_d::ID_EXPLICIT>;
+  auto point = [&](std::uint32_t v) {
+    const Vec3& p = mesh.Points[v];
+    return K::Point_3(p.x(), p.y(), p.z());
+  };
+  std::vector<Box> boxes;
+  boxes.reserve(mesh.Triangles.size());
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    const CGAL::Bbox_3 box = point(tri[0]).bbox() + point(tri[1]).bbox() + point(tri[2]).bbox();
+    boxes.emplace_back(box, t);
+  }
+  std::size_t count = 0;
+  struct Enough
+  {
+  };
+  auto test = [&](const Box& boxA, const Box& boxB) {
+    const Triangle& a = mesh.Triangles[boxA.handle()];
+    const Triangle& b = mesh.Triangles[boxB.handle()];
+    int shared = 0;
+    int sharedA[3], sharedB[3];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        if (a[i] == b[j])
+        {
+          sharedA[shared] = i;
+          sharedB[shared] = j;
+          ++shared;
+        }
+    const K::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2]));
+    const K::Triangle_3 tb(point(b[0]), point(b[1]), point(b[2]));
+    bool intersects = false;
+    if (ta.is_degenerate() || tb.is_degenerate())
+    {
+      return; // degenerate triangles are reported by the topology, not here
+    }
+    if (shared == 0)
+    {
+      intersects = CGAL::do_intersect(ta, tb);
+    }
+    else if (shared == 1)
+    {
+      // Only the shared vertex may be common: the edge of each opposite it must miss the other.
+      const int i = sharedA[0], j = sharedB[0];
+      const K::Segment_3 oppositeA(point(a[(i + 1) % 3]), point(a[(i + 2) % 3]));
+      const K::Segment_3 oppositeB(point(b[(j + 1) % 3]), point(b[(j + 2) % 3]));
+      intersects = CGAL::do_intersect(oppositeA, tb) || CGAL::do_intersect(oppositeB, ta);
+    }
+    else if (shared == 2)
+    {
+      // Sharing an edge: they overlap only if coplanar with both apexes on the same side.
+      const int apexA = 3 - sharedA[0] - sharedA[1];
+      const int apexB = 3 - sharedB[0] - sharedB[1];
+      const K::Point_3 p = point(a[sharedA[0]]), q = point(a[sharedA[1]]);
+      const K::Point_3 r = point(a[apexA]), s = point(b[apexB]);
+      intersects = CGAL::coplanar(p, q, r, s) &&
+        CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
+    }
+    else
+    {
+      intersects = true; // the same triangle twice
+    }
+    if (intersects && ++count >= limit)
+    {
+      throw Enough{};
+    }
+  };
+  try
+  {
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
+  }
+  catch (const Enough&)
+  {
+  }
+  return count;
+}
+} // namespace faithful

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Triangle meshes as the cores exchange them (points + index triples), and the checks every
+// mesher applies to its input and its output: topology (boundary, non-manifold edges and
+// vertices, components, Euler characteristic), consistent orientation, self-intersection.
+#pragma once
+
+#include "Common/Geometry.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace faithful
+{
+using Triangle = std::array<std::uint32_t, 3>;
+
+struct TriangleMesh
+{
+  PointList<3> Points;
+  std::vector<Triangle> Triangles;
+};
+
+struct MeshTopology
+{
+  std::size_t Vertices = 0;  ///< vertices used by at least one triangle
+  std::size_t Edges = 0;
+  std::size_t BoundaryEdges = 0;     ///< edges of one triangle
+  std::size_t NonManifoldEdges = 0;  ///< edges of three or more triangles
+  std::size_t NonManifoldVertices = 0; ///< vertices whose triangle fan is not one disk or half-disk
+  std::size_t DegenerateTriangles = 0; ///< a repeated vertex index
+  std::size_t Components = 0;        ///< edge-connected
+  long EulerCharacteristic = 0;      ///< V - E + F
+  bool Orientable = true;
+
+  bool IsClosedManifold() const
+  {
+    return this->BoundaryEdges == 0 && this->NonManifoldEdges == 0 &&
+      this->NonManifoldVertices == 0 && this->DegenerateTriangles == 0 && this->Vertices > 0;
+  }
+};
+
+MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles);
+
+/// Flips triangles so that neighbours across every manifold edge agree; fills component[t]
+/// with the edge-connected component of each triangle. False if some component is not
+/// orientable (it is then left partly flipped).
+bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component);
+
+/// Unit normal of each triangle (zero for a degenerate one).
+PointList<3> TriangleNormals(const TriangleMesh& mesh);
+
+/// Area-weighted vertex normals from the triangle orientation.
+PointList<3> VertexNormals(const TriangleMesh& mesh);
+
+/// Number of pairs of triangles that intersect other than along their shared vertices or
+/// edge (exact predicates); stops counting at `limit`.
+std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit = 1);
+} // namespace faithful

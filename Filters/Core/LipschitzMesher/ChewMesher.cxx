@@ -1,0 +1,307 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "LipschitzMesher/ChewMesher.h"
+
+#include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
+#include "RestrictedDelaunay/RefinementEngine.h"
+#include "RestrictedDelaunay/TriangleMeshOracle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <unordered_map>
+
+namespace faithful
+{
+namespace
+{
+using Engine = rdt::RefinementEngine<rdt::Delaunay>;
+
+/// What MeshSurface needs to know of S beyond the oracle.
+struct SurfaceDescription
+{
+  const SurfaceOracle& Oracle;
+  SurfaceSample Sample;
+  double SampleSpacing;
+  double NormalDeviation; ///< -1 when unknown (implicit surfaces)
+  double Area;
+};
+
+/// Radius of the circumcircle over the shortest edge (seed 002, footnote 1).
+double RadiusEdgeRatio(const std::array<Vec3, 3>& v)
+{
+  const Vec3 a = v[1] - v[0], b = v[2] - v[0];
+  const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = (v[2] - v[1]).squaredNorm();
+  const double twiceArea = a.cross(b).norm();
+  if (!(twiceArea > 0.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double circumradius = std::sqrt(la * lb * lc) / (2.0 * twiceArea);
+  return circumradius / std::sqrt(std::min({ la, lb, lc }));
+}
+
+double MinAngle(const std::array<Vec3, 3>& v)
+{
+  double smallest = 180.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const Vec3 a = v[(i + 1) % 3] - v[i], b = v[(i + 2) % 3] - v[i];
+    const double angle = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / 3.14159265358979323846;
+    smallest = std::min(smallest, angle);
+  }
+  return smallest;
+}
+
+/// Sample points at least `separation` apart, greedily in a shuffled order (a hash grid of
+/// that cell size answers "is one already near?").
+PointList<3> SparseInitialPoints(const SurfaceSample& sample, double separation)
+{
+  std::vector<std::uint32_t> order(sample.Points.size());
+  for (std::uint32_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  std::shuffle(order.begin(), order.end(), std::mt19937(4242));
+  struct CellHash
+  {
+    std::size_t operator()(const std::array<long long, 3>& c) const
+    {
+      return static_cast<std::size_t>(c[0] * 73856093ll ^ c[1] * 19349663ll ^ c[2] * 83492791ll);
+    }
+  };
+  std::unordered_map<std::array<long long, 3>, std::vector<std::uint32_t>, CellHash> grid;
+  PointList<3> chosen;
+  const double squared = separation * separation;
+  for (std::uint32_t i : order)
+  {
+    const Vec3& p = sample.Points[i];
+    const std::array<long long, 3> cell = { static_cast<long long>(std::floor(p.x() / separation)),
+      static_cast<long long>(std::floor(p.y() / separation)),
+      static_cast<long long>(std::floor(p.z() / separation)) };
+    bool near = false;
+    for (long long dx = -1; dx <= 1 && !near; ++dx)
+      for (long long dy = -1; dy <= 1 && !near; ++dy)
+        for (long long dz = -1; dz <= 1 && !near; ++dz)
+        {
+          const auto found = grid.find({ cell[0] + dx, cell[1] + dy, cell[2] + dz });
+          if (found == grid.end())
+          {
+            continue;
+          }
+          for (std::uint32_t j : found->second)
+          {
+            if ((chosen[j] - p).squaredNorm() < squared)
+            {
+              near = true;
+              break;
+            }
+          }
+        }
+    if (!near)
+    {
+      grid[cell].push_back(static_cast<std::uint32_t>(chosen.size()));
+      chosen.push_back(p);
+    }
+  }
+  return chosen;
+}
+
+void CheckParameters(const ChewParameters& parameters)
+{
+  if (parameters.Epsilon < 0.0 || !std::isfinite(parameters.Epsilon))
+  {
+    throw InputError{ "epsilon must be positive and finite (0 = automatic)" };
+  }
+  if (!(parameters.RelativeSampleSpacing > 0.0) || parameters.MaxNumberOfPoints < 4)
+  {
+    throw InputError{ "the sample spacing must be positive and the point cap at least 4" };
+  }
+}
+
+LipschitzCertificate Certify(const SurfaceDescription& surface, const ChewParameters& parameters)
+{
+  if (surface.Sample.Points.size() < 4)
+  {
+    throw InputError{ "the surface was not found in the given region (fewer than 4 surface points "
+                      "at the sampling resolution)" };
+  }
+  return ChooseChewEpsilon(
+    surface.Sample, surface.SampleSpacing, surface.NormalDeviation, parameters.Epsilon);
+}
+
+ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertificate& certificate,
+  const ChewParameters& parameters, const ProgressCallback& progress)
+{
+  ChewResult result;
+  result.Certificate = certificate;
+  const double epsilon = result.Certificate.Epsilon;
+  if (!(epsilon > 0.0))
+  {
+    throw InputError{ "could not choose epsilon: the surface sample is degenerate" };
+  }
+  if (progress && !progress(0.1))
+  {
+    throw Aborted{};
+  }
+
+  const double squaredEpsilon = epsilon * epsilon;
+  const double maxRatio = parameters.MaxRadiusEdgeRatio * (1.0 + 1e-9);
+  Engine engine(surface.Oracle, [&](const Engine::RestrictedFacet& facet) {
+    if (facet.SquaredRadius > squaredEpsilon || RadiusEdgeRatio(facet.Vertices) > maxRatio)
+    {
+      return std::max(facet.SquaredRadius, std::numeric_limits<double>::min());
+    }
+    return 0.0;
+  });
+
+  // Initial points 2ε apart: sparser than the final sample (about 1.7ε), so they add no
+  // vertices that refinement would not, yet every component larger than 2ε gets several.
+  const PointList<3> initial = SparseInitialPoints(surface.Sample, 2.0 * epsilon);
+  std::vector<Engine::Site> sites;
+  sites.reserve(initial.size());
+  for (const Vec3& p : initial)
+  {
+    sites.push_back(rdt::Delaunay::MakeSite(p, 0.0));
+  }
+  if (sites.size() > parameters.MaxNumberOfPoints)
+  {
+    sites.resize(parameters.MaxNumberOfPoints);
+    result.Certificate.PointCapReached = true;
+  }
+  if (!engine.InsertInitial(sites))
+  {
+    throw InputError{ "the surface points are coplanar: nothing to mesh in 3D" };
+  }
+
+  // Chew's refinement loop; bounded by the point cap, and abortable.
+  const double expected = std::max(1.0, surface.Area / (2.6 * squaredEpsilon));
+  Engine::FacetKey key;
+  Engine::RestrictedFacet facet;
+  std::size_t vertices = engine.GetTriangulation().number_of_vertices();
+  while (engine.PopWorst(key, facet))
+  {
+    if (vertices >= parameters.MaxNumberOfPoints)
+    {
+      result.Certificate.PointCapReached = true;
+      break;
+    }
+    if (engine.Insert(rdt::Delaunay::MakeSite(facet.Center, 0.0), engine.Hint(key)) == Engine::VertexHandle())
+    {
+      engine.Accept(key);
+      ++result.UnrefinableFacets;
+      continue;
+    }
+    ++vertices;
+    ++result.RefinementInsertions;
+    if ((result.RefinementInsertions & 511u) == 0 && progress &&
+      !progress(0.1 + 0.8 * std::min(0.99, static_cast<double>(vertices) / expected)))
+    {
+      throw Aborted{};
+    }
+  }
+
+  Engine::RestrictedMesh restricted = engine.Extract();
+  result.Mesh = std::move(restricted.Mesh);
+  result.BallRadius = std::move(restricted.BallRadius);
+  result.Normals = VertexNormals(result.Mesh);
+  result.Topology = AnalyzeTopology(result.Mesh.Triangles);
+
+  LipschitzCertificate& achieved = result.Certificate;
+  achieved.MinAngleDegrees = 180.0;
+  for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
+  {
+    const Triangle& tri = result.Mesh.Triangles[t];
+    const std::array<Vec3, 3> v = { result.Mesh.Points[tri[0]], result.Mesh.Points[tri[1]],
+      result.Mesh.Points[tri[2]] };
+    achieved.MaxRadiusEdgeRatio = std::max(achieved.MaxRadiusEdgeRatio, RadiusEdgeRatio(v));
+    achieved.MinAngleDegrees = std::min(achieved.MinAngleDegrees, MinAngle(v));
+    achieved.MaxSurfaceBallRadius = std::max(achieved.MaxSurfaceBallRadius, result.BallRadius[t]);
+  }
+  if (achieved.PointCapReached)
+  {
+    std::ostringstream message;
+    message << "the point cap (" << parameters.MaxNumberOfPoints
+            << ") was reached before every facet met the criteria; the mesh is what was built "
+               "so far (epsilon = " << epsilon << ")";
+    result.Warnings.push_back(message.str());
+  }
+  if (!result.Topology.IsClosedManifold())
+  {
+    std::ostringstream message;
+    message << "the restricted Delaunay triangulation is not a closed 2-manifold ("
+            << result.Topology.BoundaryEdges << " boundary edges, "
+            << result.Topology.NonManifoldEdges << " non-manifold edges, "
+            << result.Topology.NonManifoldVertices << " non-manifold vertices)";
+    result.Warnings.push_back(message.str());
+  }
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return result;
+}
+} // namespace
+
+ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
+  const std::function<Vec3(const Vec3&)>& gradient, const Box3& bounds,
+  const ChewParameters& parameters, const ProgressCallback& progress)
+{
+  CheckParameters(parameters);
+  ImplicitSurfaceOracle oracle(f, gradient, bounds);
+  const double spacing = parameters.RelativeSampleSpacing * bounds.Diagonal();
+  ImplicitSurvey survey;
+  SurfaceSample sample = oracle.Survey(spacing, 400, survey);
+  if (survey.Crossings == 0)
+  {
+    std::ostringstream message;
+    message << "the implicit function has no zero set in the bounds at the sampling resolution "
+            << spacing << " (its values range over [" << survey.MinimumValue << ", "
+            << survey.MaximumValue << "])";
+    throw InputError{ message.str() };
+  }
+  // A surface crossing a cubic grid of spacing h cuts about 1.5 edges per h² of area.
+  const double area = static_cast<double>(survey.Crossings) * spacing * spacing / 1.5;
+  SurfaceDescription surface{ oracle, std::move(sample), spacing, -1.0, area };
+  const LipschitzCertificate certificate = Certify(surface, parameters);
+  // Two crossings of a dual edge closer than ε/4 may be missed: below the mesh's resolution.
+  oracle.SetMarchingStep(certificate.Epsilon / 4.0);
+  oracle.SetPrecision(1e-6 * certificate.Epsilon);
+  ChewResult result = MeshSurface(surface, certificate, parameters, progress);
+  if (survey.CutsBounds)
+  {
+    result.Warnings.insert(result.Warnings.begin(),
+      "the bounds cut the surface (the function changes sign on the faces of the bounds): the "
+      "result is open there");
+  }
+  return result;
+}
+
+ChewResult MeshTriangleSurface(
+  const TriangleMesh& mesh, const ChewParameters& parameters, const ProgressCallback& progress)
+{
+  CheckParameters(parameters);
+  const TriangleMeshOracle oracle(mesh);
+  const MeshTopology& topology = oracle.Topology();
+  std::vector<std::string> warnings;
+  if (!topology.IsClosedManifold())
+  {
+    std::ostringstream message;
+    message << "the input mesh is not a closed 2-manifold (" << topology.BoundaryEdges
+            << " boundary edges, " << topology.NonManifoldEdges << " non-manifold edges, "
+            << topology.NonManifoldVertices
+            << " non-manifold vertices); Chew's guarantees assume a closed surface";
+    warnings.push_back(message.str());
+  }
+  if (CountSelfIntersections(oracle.Mesh()) > 0)
+  {
+    warnings.push_back("the input mesh intersects itself; Chew's guarantees assume an embedded "
+                       "surface and the output may not be a manifold");
+  }
+  const double spacing = parameters.RelativeSampleSpacing * oracle.Bounds().Diagonal();
+  SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(), oracle.Area() };
+  ChewResult result = MeshSurface(surface, Certify(surface, parameters), parameters, progress);
+  result.Warnings.insert(result.Warnings.begin(), warnings.begin(), warnings.end());
+  return result;
+}
+} // namespace faithful

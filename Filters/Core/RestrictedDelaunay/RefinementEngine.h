@@ -1,0 +1,465 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The restricted-Delaunay refinement engine shared by the Chew mesher (unweighted Delaunay)
+// and the DelPSC mesher (weighted Delaunay / power diagram). Internal: it includes CGAL, so
+// only a mesher's .cxx includes it, never a header of the filters.
+//
+// Vocabulary (seed 002, Def. 2.1): a facet of Del(E) is *restricted* when its dual Voronoi
+// edge (the segment between the circumcenters of its two cells, or the ray from the finite
+// one when it lies on the convex hull) meets S; the *surface Delaunay ball* of a restricted
+// facet is centered at such a crossing and passes through the facet's vertices. In the
+// weighted case the dual edge joins weighted circumcenters and the ball is the one orthogonal
+// to the weighted vertices.
+//
+// The engine keeps the restricted facets up to date incrementally: inserting a point
+// recomputes only the facets of the cells it creates (the facets of the cells it destroys are
+// forgotten first), never the whole triangulation. Facets a criterion calls bad wait in a
+// priority queue ordered by that criterion's priority (the surface-ball radius: furthest point
+// first); entries made stale by later insertions are skipped lazily by a stamp.
+#pragma once
+
+#include "Common/TriangleMesh.h"
+#include "RestrictedDelaunay/SurfaceOracle.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Regular_triangulation_3.h>
+#include <CGAL/Regular_triangulation_cell_base_with_weighted_circumcenter_3.h>
+#include <CGAL/Regular_triangulation_vertex_base_3.h>
+#include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <queue>
+#include <unordered_map>
+#include <vector>
+
+namespace faithful
+{
+namespace rdt
+{
+using Kernel = CGAL::Epick;
+using Point = Kernel::Point_3;
+
+inline Vec3 ToVec(const Point& p)
+{
+  return Vec3(p.x(), p.y(), p.z());
+}
+inline Point ToPoint(const Vec3& p)
+{
+  return Point(p.x(), p.y(), p.z());
+}
+
+// Circumcenters of near-flat tetrahedra (many points on a flat face of S) are where floating
+// point fails first: a wrong dual edge gives a wrong surface ball. The robust traits compute
+// a circumcenter exactly when the filtered one cannot be trusted (as CGAL's meshers do).
+
+/// Unweighted: Chew's algorithm. Vertex info is free for the mesher (DelPSC-style labels).
+struct Delaunay
+{
+  using Traits = CGAL::Robust_circumcenter_filtered_traits_3<Kernel>;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Traits>;
+  using Cb = CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<Traits>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+  using Triangulation = CGAL::Delaunay_triangulation_3<Traits, Tds>;
+  using Site = Point;
+
+  static Point Bare(const Site& s) { return s; }
+  static double Weight(const Site&) { return 0.0; }
+  static Site MakeSite(const Vec3& p, double) { return ToPoint(p); }
+  static Point Dual(const Triangulation&, typename Triangulation::Cell_handle c)
+  {
+    return c->circumcenter();
+  }
+};
+
+/// Weighted: the protecting balls of DelPSC are weighted points (weight = radius²).
+struct Regular
+{
+  using Traits = CGAL::Robust_weighted_circumcenter_filtered_traits_3<Kernel>;
+  using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Traits,
+    CGAL::Regular_triangulation_vertex_base_3<Traits>>;
+  using Cb = CGAL::Regular_triangulation_cell_base_with_weighted_circumcenter_3<Traits,
+    CGAL::Regular_triangulation_cell_base_3<Traits>>;
+  using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+  using Triangulation = CGAL::Regular_triangulation_3<Traits, Tds>;
+  using Site = Kernel::Weighted_point_3;
+
+  static Point Bare(const Site& s) { return s.point(); }
+  static double Weight(const Site& s) { return s.weight(); }
+  static Site MakeSite(const Vec3& p, double weight) { return Site(ToPoint(p), weight); }
+  static Point Dual(const Triangulation& t, typename Triangulation::Cell_handle c)
+  {
+    return c->weighted_circumcenter(t.geom_traits());
+  }
+};
+
+template <class Kind>
+class RefinementEngine
+{
+public:
+  using Triangulation = typename Kind::Triangulation;
+  using Site = typename Kind::Site;
+  using VertexHandle = typename Triangulation::Vertex_handle;
+  using CellHandle = typename Triangulation::Cell_handle;
+  using Facet = typename Triangulation::Facet;
+  /// The three vertices of a facet, sorted by address: the same key from either cell.
+  using FacetKey = std::array<VertexHandle, 3>;
+
+  struct FacetKeyHash
+  {
+    std::size_t operator()(const FacetKey& key) const
+    {
+      std::size_t h = 0;
+      for (const VertexHandle& v : key)
+      {
+        h ^= std::hash<const void*>()(&*v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      }
+      return h;
+    }
+  };
+
+  /// A restricted facet and its surface Delaunay ball (the largest one when the dual edge
+  /// crosses S more than once: the furthest point).
+  struct RestrictedFacet
+  {
+    std::array<Vec3, 3> Vertices;
+    Vec3 Center;
+    double SquaredRadius = 0.0;
+    double Priority = 0.0; ///< > 0: bad, refine it; 0: good
+    std::uint64_t Stamp = 0;
+  };
+
+  /// Priority of a restricted facet: > 0 asks for refinement (larger first), 0 accepts it.
+  using Criterion = std::function<double(const RestrictedFacet&)>;
+
+  RefinementEngine(const SurfaceOracle& oracle, Criterion criterion)
+    : Oracle(oracle)
+    , Bad(std::move(criterion))
+    , Region(oracle.Bounds())
+  {
+  }
+
+  Triangulation& GetTriangulation() { return this->Tr; }
+  const Triangulation& GetTriangulation() const { return this->Tr; }
+  const SurfaceOracle& GetOracle() const { return this->Oracle; }
+
+  /// Bulk insertion (spatially sorted), then one scan of all facets. Returns false when the
+  /// sites do not span 3D (the triangulation has no tetrahedron).
+  bool InsertInitial(std::vector<Site> sites)
+  {
+    this->Tr.insert(sites.begin(), sites.end()); // spatially sorted by CGAL
+    if (this->Tr.dimension() < 3)
+    {
+      return false;
+    }
+    for (auto f = this->Tr.finite_facets_begin(); f != this->Tr.finite_facets_end(); ++f)
+    {
+      this->Register(*f);
+    }
+    return true;
+  }
+
+  /// Inserts one site with incremental maintenance of the restricted facets. Returns a null
+  /// handle when the site is already a vertex or (weighted) hidden.
+  VertexHandle Insert(const Site& site, CellHandle hint = CellHandle())
+  {
+    typename Triangulation::Locate_type type;
+    int li = 0, lj = 0;
+    const CellHandle located = this->Tr.locate(site, type, li, lj, hint);
+    if (type == Triangulation::VERTEX)
+    {
+      return VertexHandle();
+    }
+    this->Boundary.clear();
+    this->Conflicts.clear();
+    this->Tr.find_conflicts(site, located, std::back_inserter(this->Boundary),
+      std::back_inserter(this->Conflicts));
+    if (this->Conflicts.empty())
+    {
+      return VertexHandle();
+    }
+    for (const CellHandle& c : this->Conflicts)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        this->Unregister(this->Key(c, i));
+      }
+    }
+    const VertexHandle v = this->Tr.insert_in_hole(site, this->Conflicts.begin(),
+      this->Conflicts.end(), this->Boundary.front().first, this->Boundary.front().second);
+    this->RegisterStar(v);
+    return v;
+  }
+
+  /// Removes a vertex with incremental maintenance (DelPSC shrinks protecting balls).
+  void Remove(VertexHandle v)
+  {
+    this->Conflicts.clear();
+    this->Tr.incident_cells(v, std::back_inserter(this->Conflicts));
+    for (const CellHandle& c : this->Conflicts)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        this->Unregister(this->Key(c, i));
+      }
+    }
+    std::vector<CellHandle> created;
+    this->Tr.remove_and_give_new_cells(v, std::back_inserter(created));
+    for (const CellHandle& c : created)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        this->Register(Facet(c, i)); // shared facets are computed twice; harmless
+      }
+    }
+  }
+
+  /// The worst bad facet still valid, removed from the queue; false when none is left.
+  bool PopWorst(FacetKey& key, RestrictedFacet& facet)
+  {
+    while (!this->Queue.empty())
+    {
+      const QueueEntry top = this->Queue.top();
+      this->Queue.pop();
+      const auto found = this->Restricted.find(top.Key);
+      if (found != this->Restricted.end() && found->second.Stamp == top.Stamp)
+      {
+        key = top.Key;
+        facet = found->second;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Re-evaluates every restricted facet against a (new) criterion.
+  void SetCriterion(Criterion criterion)
+  {
+    this->Bad = std::move(criterion);
+    this->Queue = {};
+    for (auto& [key, facet] : this->Restricted)
+    {
+      facet.Priority = this->Bad(facet);
+      facet.Stamp = ++this->Clock;
+      if (facet.Priority > 0.0)
+      {
+        this->Queue.push({ facet.Priority, key, facet.Stamp });
+      }
+    }
+  }
+
+  /// Marks a facet as accepted although its criterion says bad (its refinement point could
+  /// not be inserted); it is reconsidered if a later insertion changes it.
+  void Accept(const FacetKey& key)
+  {
+    const auto found = this->Restricted.find(key);
+    if (found != this->Restricted.end())
+    {
+      found->second.Priority = 0.0;
+    }
+  }
+
+  const std::unordered_map<FacetKey, RestrictedFacet, FacetKeyHash>& GetRestricted() const
+  {
+    return this->Restricted;
+  }
+  std::size_t NumberOfBadFacets() const
+  {
+    std::size_t bad = 0;
+    for (const auto& entry : this->Restricted)
+    {
+      bad += entry.second.Priority > 0.0 ? 1 : 0;
+    }
+    return bad;
+  }
+  /// The restricted facets as a triangle mesh, consistently oriented, each edge-connected
+  /// component turned so that its normals agree with the oracle's outward normals.
+  struct RestrictedMesh
+  {
+    TriangleMesh Mesh;
+    std::vector<double> BallRadius; ///< per triangle: its surface Delaunay ball
+    PointList<3> BallCenter;
+  };
+  RestrictedMesh Extract() const
+  {
+    RestrictedMesh result;
+    std::unordered_map<const void*, std::uint32_t> index;
+    index.reserve(this->Restricted.size());
+    for (const auto& [key, facet] : this->Restricted)
+    {
+      Triangle triangle;
+      for (int k = 0; k < 3; ++k)
+      {
+        const auto inserted = index.emplace(&*key[k], static_cast<std::uint32_t>(result.Mesh.Points.size()));
+        if (inserted.second)
+        {
+          result.Mesh.Points.push_back(ToVec(Kind::Bare(key[k]->point())));
+        }
+        triangle[k] = inserted.first->second;
+      }
+      result.Mesh.Triangles.push_back(triangle);
+      result.BallRadius.push_back(std::sqrt(std::max(0.0, facet.SquaredRadius)));
+      result.BallCenter.push_back(facet.Center);
+    }
+    std::vector<std::uint32_t> component;
+    OrientConsistently(result.Mesh.Triangles, component);
+    std::vector<double> vote;
+    for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
+    {
+      const Triangle& tri = result.Mesh.Triangles[t];
+      const PointList<3>& p = result.Mesh.Points;
+      const Vec3 normal = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);
+      if (component[t] >= vote.size())
+      {
+        vote.resize(component[t] + 1, 0.0);
+      }
+      vote[component[t]] += normal.dot(this->Oracle.OutwardNormal(result.BallCenter[t]));
+    }
+    for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
+    {
+      if (vote[component[t]] < 0.0)
+      {
+        std::swap(result.Mesh.Triangles[t][0], result.Mesh.Triangles[t][1]);
+      }
+    }
+    return result;
+  }
+
+  /// Any cell that has the facet's vertices, as a locate hint near it.
+  CellHandle Hint(const FacetKey& key) const { return key[0]->cell(); }
+
+private:
+  struct QueueEntry
+  {
+    double Priority;
+    FacetKey Key;
+    std::uint64_t Stamp;
+    bool operator<(const QueueEntry& other) const { return this->Priority < other.Priority; }
+  };
+
+  FacetKey Key(CellHandle c, int i) const
+  {
+    FacetKey key = { c->vertex((i + 1) & 3), c->vertex((i + 2) & 3), c->vertex((i + 3) & 3) };
+    std::sort(key.begin(), key.end(),
+      [](const VertexHandle& a, const VertexHandle& b) { return &*a < &*b; });
+    return key;
+  }
+
+  void Unregister(const FacetKey& key) { this->Restricted.erase(key); }
+
+  void RegisterStar(VertexHandle v)
+  {
+    this->Star.clear();
+    this->Tr.incident_cells(v, std::back_inserter(this->Star));
+    for (const CellHandle& c : this->Star)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const CellHandle n = c->neighbor(i);
+        // A facet through v separates two cells of the star: compute it from one of them.
+        if (c->vertex(i) != v && n->has_vertex(v) && &*n < &*c)
+        {
+          continue;
+        }
+        this->Register(Facet(c, i));
+      }
+    }
+  }
+
+  /// Computes whether a facet is restricted and, if so, records its surface Delaunay ball.
+  void Register(const Facet& facet)
+  {
+    const CellHandle c = facet.first;
+    const int i = facet.second;
+    for (int k = 1; k < 4; ++k)
+    {
+      if (this->Tr.is_infinite(c->vertex((i + k) & 3)))
+      {
+        return; // not a facet of the finite triangulation
+      }
+    }
+    const CellHandle n = c->neighbor(i);
+    Vec3 a, b;
+    if (!this->Tr.is_infinite(c) && !this->Tr.is_infinite(n))
+    {
+      a = ToVec(Kind::Dual(this->Tr, c));
+      b = ToVec(Kind::Dual(this->Tr, n));
+    }
+    else
+    {
+      // Convex-hull facet: its dual is the ray from the finite cell's center, outward.
+      const CellHandle finite = this->Tr.is_infinite(c) ? n : c;
+      const int j = finite->index(this->Tr.is_infinite(c) ? c : n);
+      a = ToVec(Kind::Dual(this->Tr, finite));
+      const Vec3 p = ToVec(Kind::Bare(finite->vertex((j + 1) & 3)->point()));
+      const Vec3 q = ToVec(Kind::Bare(finite->vertex((j + 2) & 3)->point()));
+      const Vec3 r = ToVec(Kind::Bare(finite->vertex((j + 3) & 3)->point()));
+      const Vec3 apex = ToVec(Kind::Bare(finite->vertex(j)->point()));
+      Vec3 normal = (q - p).cross(r - p);
+      if (normal.dot(p - apex) < 0.0)
+      {
+        normal = -normal;
+      }
+      const double norm = normal.norm();
+      if (!(norm > 0.0))
+      {
+        return;
+      }
+      const double reach = (a - 0.5 * (this->Region.Low + this->Region.High)).norm() + this->Region.Diagonal();
+      b = a + (2.0 * reach / norm) * normal;
+    }
+    if (!this->Region.Clip(a, b))
+    {
+      return;
+    }
+    this->Hits.clear();
+    this->Oracle.Intersect(a, b, this->Hits);
+    if (this->Hits.empty())
+    {
+      return;
+    }
+    RestrictedFacet record;
+    const Site& s0 = c->vertex((i + 1) & 3)->point();
+    record.Vertices = { ToVec(Kind::Bare(s0)), ToVec(Kind::Bare(c->vertex((i + 2) & 3)->point())),
+      ToVec(Kind::Bare(c->vertex((i + 3) & 3)->point())) };
+    record.SquaredRadius = -1.0;
+    for (const Vec3& hit : this->Hits)
+    {
+      // Power distance to any vertex: the radius² of the ball orthogonal to the weighted
+      // vertices (plain squared distance when unweighted).
+      const double squaredRadius = (hit - record.Vertices[0]).squaredNorm() - Kind::Weight(s0);
+      if (squaredRadius > record.SquaredRadius)
+      {
+        record.SquaredRadius = squaredRadius;
+        record.Center = hit;
+      }
+    }
+    record.Priority = this->Bad(record);
+    record.Stamp = ++this->Clock;
+    const FacetKey key = this->Key(c, i);
+    this->Restricted[key] = record;
+    if (record.Priority > 0.0)
+    {
+      this->Queue.push({ record.Priority, key, record.Stamp });
+    }
+  }
+
+  const SurfaceOracle& Oracle;
+  Criterion Bad;
+  Box3 Region;
+  Triangulation Tr;
+  std::unordered_map<FacetKey, RestrictedFacet, FacetKeyHash> Restricted;
+  std::priority_queue<QueueEntry> Queue;
+  std::uint64_t Clock = 0;
+  std::vector<Facet> Boundary;
+  std::vector<CellHandle> Conflicts;
+  std::vector<CellHandle> Star;
+  std::vector<Vec3> Hits;
+};
+} // namespace rdt
+} // namespace faithful

@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "RestrictedDelaunay/TriangleMeshOracle.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace faithful
+{
+namespace
+{
+using K = CGAL::Epick;
+using CgalTriangle = K::Triangle_3;
+using TriangleIterator = std::vector<CgalTriangle>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+
+K::Point_3 ToCgal(const Vec3& p)
+{
+  return K::Point_3(p.x(), p.y(), p.z());
+}
+Vec3 FromCgal(const K::Point_3& p)
+{
+  return Vec3(p.x(), p.y(), p.z());
+}
+} // namespace
+
+struct TriangleMeshOracle::Internals
+{
+  TriangleMesh Mesh;
+  MeshTopology Topology;
+  std::vector<CgalTriangle> Triangles; ///< non-degenerate ones, oriented
+  std::vector<Vec3> Normals;           ///< per entry of Triangles
+  Tree AabbTree;
+  Box3 Box;
+  double Deviation = 0.0;
+  double TotalArea = 0.0;
+};
+
+TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh)
+  : Self(std::make_unique<Internals>())
+{
+  if (mesh.Points.empty() || mesh.Triangles.empty())
+  {
+    throw InputError{ "the input mesh has no triangles" };
+  }
+  for (const Vec3& p : mesh.Points)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the input mesh has NaN or infinite coordinates" };
+    }
+  }
+  for (const Triangle& t : mesh.Triangles)
+  {
+    for (std::uint32_t v : t)
+    {
+      if (v >= mesh.Points.size())
+      {
+        throw InputError{ "a triangle refers to a point that does not exist" };
+      }
+    }
+  }
+  Internals& s = *this->Self;
+  s.Topology = AnalyzeTopology(mesh.Triangles);
+
+  // Orient: consistently across edges, then each component so that its signed volume is
+  // positive (outward normals), which is what OutwardNormal promises.
+  std::vector<std::uint32_t> component;
+  OrientConsistently(mesh.Triangles, component);
+  const std::uint32_t components =
+    component.empty() ? 0 : *std::max_element(component.begin(), component.end()) + 1;
+  std::vector<double> volume(components, 0.0);
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    volume[component[t]] +=
+      mesh.Points[tri[0]].dot(mesh.Points[tri[1]].cross(mesh.Points[tri[2]])) / 6.0;
+  }
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    if (volume[component[t]] < 0.0)
+    {
+      std::swap(mesh.Triangles[t][0], mesh.Triangles[t][1]);
+    }
+  }
+
+  const PointList<3> normals = TriangleNormals(mesh);
+  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    const Triangle& tri = mesh.Triangles[t];
+    CgalTriangle triangle(ToCgal(mesh.Points[tri[0]]), ToCgal(mesh.Points[tri[1]]), ToCgal(mesh.Points[tri[2]]));
+    if (triangle.is_degenerate())
+    {
+      continue;
+    }
+    s.Triangles.push_back(triangle);
+    s.Normals.push_back(normals[t]);
+    s.TotalArea += std::sqrt(triangle.squared_area());
+    for (std::uint32_t v : tri)
+    {
+      s.Box.Add(mesh.Points[v]);
+    }
+  }
+  if (s.Triangles.empty())
+  {
+    throw InputError{ "every triangle of the input mesh is degenerate" };
+  }
+  s.AabbTree.rebuild(s.Triangles.begin(), s.Triangles.end());
+  s.AabbTree.accelerate_distance_queries();
+
+  // Normal deviation between non-disjoint facets: all pairs around each vertex.
+  std::vector<std::vector<std::uint32_t>> around(mesh.Points.size());
+  for (std::uint32_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    if (normals[t].squaredNorm() > 0.0)
+    {
+      for (std::uint32_t v : mesh.Triangles[t])
+      {
+        around[v].push_back(t);
+      }
+    }
+  }
+  double minCos = 1.0;
+  for (const auto& fan : around)
+  {
+    for (std::size_t i = 0; i < fan.size(); ++i)
+      for (std::size_t j = i + 1; j < fan.size(); ++j)
+      {
+        minCos = std::min(minCos, normals[fan[i]].dot(normals[fan[j]]));
+      }
+  }
+  s.Deviation = std::acos(std::clamp(minCos, -1.0, 1.0));
+  s.Mesh = std::move(mesh);
+}
+
+TriangleMeshOracle::~TriangleMeshOracle() = default;
+
+const TriangleMesh& TriangleMeshOracle::Mesh() const
+{
+  return this->Self->Mesh;
+}
+const MeshTopology& TriangleMeshOracle::Topology() const
+{
+  return this->Self->Topology;
+}
+double TriangleMeshOracle::NormalDeviation() const
+{
+  return this->Self->Deviation;
+}
+double TriangleMeshOracle::Area() const
+{
+  return this->Self->TotalArea;
+}
+Box3 TriangleMeshOracle::Bounds() const
+{
+  // A margin so that dual edges are never clipped exactly at a flat face of the mesh.
+  Box3 box = this->Self->Box;
+  const Vec3 margin = Vec3::Constant(1e-3 * box.Diagonal());
+  box.Low -= margin;
+  box.High += margin;
+  return box;
+}
+
+double TriangleMeshOracle::SquaredDistance(const Vec3& p) const
+{
+  return this->Self->AabbTree.squared_distance(ToCgal(p));
+}
+
+void TriangleMeshOracle::Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const
+{
+  const K::Segment_3 segment(ToCgal(a), ToCgal(b));
+  if (segment.is_degenerate() || !this->Self->AabbTree.do_intersect(segment))
+  {
+    return;
+  }
+  using Intersection = Tree::Intersection_and_primitive_id<K::Segment_3>::Type;
+  std::vector<Intersection> found;
+  this->Self->AabbTree.all_intersections(segment, std::back_inserter(found));
+  const std::size_t first = hits.size();
+  for (const Intersection& intersection : found)
+  {
+    if (const K::Point_3* p = boost::get<K::Point_3>(&intersection.first))
+    {
+      hits.push_back(FromCgal(*p));
+    }
+    else if (const K::Segment_3* s = boost::get<K::Segment_3>(&intersection.first))
+    {
+      hits.push_back(FromCgal(CGAL::midpoint(s->source(), s->target())));
+    }
+  }
+  // Ordered from a; a crossing through a mesh edge or vertex is reported by every triangle
+  // that has it, so merge what coincides.
+  std::sort(hits.begin() + first, hits.end(), [&](const Vec3& p, const Vec3& q) {
+    return (p - a).squaredNorm() < (q - a).squaredNorm();
+  });
+  const double tolerance = 1e-12 * this->Self->Box.Diagonal();
+  auto end = std::unique(hits.begin() + first, hits.end(),
+    [&](const Vec3& p, const Vec3& q) { return (p - q).norm() <= tolerance; });
+  hits.erase(end, hits.end());
+}
+
+Vec3 TriangleMeshOracle::OutwardNormal(const Vec3& p) const
+{
+  const auto closest = this->Self->AabbTree.closest_point_and_primitive(ToCgal(p));
+  const std::size_t t = static_cast<std::size_t>(closest.second - this->Self->Triangles.cbegin());
+  return this->Self->Normals[t];
+}
+
+SurfaceSample TriangleMeshOracle::Sample(double spacing) const
+{
+  // Each triangle on a barycentric grid of about `spacing`; at least its centroid.
+  SurfaceSample sample;
+  const Internals& s = *this->Self;
+  for (std::size_t t = 0; t < s.Triangles.size(); ++t)
+  {
+    const Vec3 a = FromCgal(s.Triangles[t][0]), b = FromCgal(s.Triangles[t][1]), c = FromCgal(s.Triangles[t][2]);
+    const double longest = std::max({ (b - a).norm(), (c - b).norm(), (a - c).norm() });
+    const int divisions = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 1000);
+    if (divisions == 1)
+    {
+      sample.Points.push_back((a + b + c) / 3.0);
+      sample.Normals.push_back(s.Normals[t]);
+      continue;
+    }
+    for (int i = 0; i <= divisions; ++i)
+      for (int j = 0; i + j <= divisions; ++j)
+      {
+        const double u = static_cast<double>(i) / divisions, v = static_cast<double>(j) / divisions;
+        sample.Points.push_back(a + u * (b - a) + v * (c - a));
+        sample.Normals.push_back(s.Normals[t]);
+      }
+  }
+  return sample;
+}
+} // namespace faithful

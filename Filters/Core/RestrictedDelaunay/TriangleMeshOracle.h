@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Surface oracle for a closed triangle mesh: dual edges are intersected with the triangles
+// through a CGAL AABB tree (exact segment/triangle predicates; the crossing point itself is
+// a floating-point construction). The mesh is oriented consistently on construction and
+// each component turned to bound a positive volume, so OutwardNormal is meaningful.
+#pragma once
+
+#include "Common/TriangleMesh.h"
+#include "RestrictedDelaunay/SurfaceOracle.h"
+
+#include <memory>
+
+namespace faithful
+{
+class TriangleMeshOracle final : public SurfaceOracle
+{
+public:
+  /// Throws InputError on an empty mesh, NaN/Inf coordinates or only degenerate triangles.
+  /// Open, non-manifold or self-intersecting meshes are accepted (Topology() tells).
+  explicit TriangleMeshOracle(TriangleMesh mesh);
+  ~TriangleMeshOracle() override;
+
+  const TriangleMesh& Mesh() const;
+  const MeshTopology& Topology() const;
+  /// Largest angle between the normals of two triangles that share a vertex (radians):
+  /// the normal deviation of Theorem 3.3 (ii).
+  double NormalDeviation() const;
+  double Area() const;
+  double SquaredDistance(const Vec3& p) const;
+
+  Box3 Bounds() const override;
+  void Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const override;
+  Vec3 OutwardNormal(const Vec3& p) const override;
+  SurfaceSample Sample(double spacing) const override;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Self;
+};
+} // namespace faithful
