@@ -66,8 +66,11 @@ TEST(ChewMesher, SphereWithDefaultsIsCertified)
   const LipschitzCertificate& c = result.Certificate;
   EXPECT_TRUE(c.EpsilonFromTheorem) << c.Explanation;
   EXPECT_TRUE(c.PreconditionsHold) << c.Explanation;
-  // lr_k of the unit sphere with the normal cone of half-angle θ: the chord 2 sin(θ/2).
-  EXPECT_NEAR(c.LipschitzRadius, 2.0 * std::sin(0.5 * c.Theta), 0.03);
+  // lr_k of the unit sphere with the normal cone of half-angle θ around n(p): the chord
+  // 2 sin(θ/2). The estimate is a lower one, to within a few sample spacings.
+  const double chord = 2.0 * std::sin(0.5 * c.Theta);
+  EXPECT_LE(c.LipschitzRadius, chord + c.SampleSpacing);
+  EXPECT_GE(c.LipschitzRadius, chord - 3.0 * c.SampleSpacing);
   ExpectChewCriteria(result);
   ExpectClosedEmbedded(result, 2);
   double distance = 0.0;

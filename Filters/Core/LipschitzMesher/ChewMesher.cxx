@@ -194,6 +194,13 @@ ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertifi
     }
     ++vertices;
     ++result.RefinementInsertions;
+    // In exact arithmetic the ball center conflicts with a cell next to the facet, so the
+    // facet is recomputed; if rounding left it untouched, do not wait for it forever.
+    if (engine.IsUnchanged(key, facet.Stamp))
+    {
+      engine.Accept(key);
+      ++result.UnrefinableFacets;
+    }
     if ((result.RefinementInsertions & 511u) == 0 && progress &&
       !progress(0.1 + 0.8 * std::min(0.99, static_cast<double>(vertices) / expected)))
     {

@@ -32,7 +32,9 @@ struct ChewResult
   MeshTopology Topology;
   LipschitzCertificate Certificate;
   std::size_t RefinementInsertions = 0;
-  std::size_t UnrefinableFacets = 0; ///< bad facets whose ball center was already a vertex
+  /// Bad facets left as they are: their ball center was already a vertex, or (rounding)
+  /// inserting it did not change them. Zero in every test.
+  std::size_t UnrefinableFacets = 0;
   std::vector<std::string> Warnings;
 };
 

@@ -77,24 +77,26 @@ double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double
       }
     }
   };
-  // First from a subset of the points: r(p) changes by at most |p - q| from q to p (lr is
-  // 1-Lipschitz, Lemma 3.2), so the subset's minimum less its covering radius bounds the
-  // minimum from below. When that minimum is large against the covering radius it is good
-  // enough, and it spared the many large searches; otherwise every point is searched, now
-  // within a small radius.
-  const std::size_t subset = std::min<std::size_t>(n, 2000);
-  for (std::size_t k = 0; k < subset; ++k)
+  // From growing subsets of the points: r(p) changes by at most |p - q| from q to p (lr is
+  // 1-Lipschitz, Lemma 3.2), so a subset's minimum less its covering radius bounds the
+  // minimum from below. Once that minimum is large against the covering radius it is good
+  // enough, which spares most of the (large) searches on big, smooth parts.
+  std::size_t done = 0;
+  for (std::size_t subset = std::min<std::size_t>(n, 2000);; subset = std::min(n, 4 * subset))
   {
-    query(order[k]);
-  }
-  const double covering = spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(subset));
-  if (subset < n && best >= 5.0 * covering)
-  {
-    return best - covering;
-  }
-  for (std::size_t k = subset; k < n; ++k)
-  {
-    query(order[k]);
+    for (; done < subset; ++done)
+    {
+      query(order[done]);
+    }
+    const double covering = spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(subset));
+    if (subset == n)
+    {
+      break;
+    }
+    if (best >= 5.0 * covering)
+    {
+      return best - covering;
+    }
   }
   return best;
 }

@@ -21,10 +21,10 @@
 #include "RestrictedDelaunay/SurfaceOracle.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Regular_triangulation_3.h>
-#include <CGAL/Regular_triangulation_cell_base_with_weighted_circumcenter_3.h>
+#include <CGAL/Regular_triangulation_cell_base_3.h>
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
@@ -63,7 +63,7 @@ struct Delaunay
 {
   using Traits = CGAL::Robust_circumcenter_filtered_traits_3<Kernel>;
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Traits>;
-  using Cb = CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<Traits>;
+  using Cb = CGAL::Delaunay_triangulation_cell_base_3<Traits>;
   using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using Triangulation = CGAL::Delaunay_triangulation_3<Traits, Tds>;
   using Site = Point;
@@ -71,9 +71,25 @@ struct Delaunay
   static Point Bare(const Site& s) { return s; }
   static double Weight(const Site&) { return 0.0; }
   static Site MakeSite(const Vec3& p, double) { return ToPoint(p); }
-  static Point Dual(const Triangulation&, typename Triangulation::Cell_handle c)
+  /// The cell's circumcenter computed exactly, then rounded.
+  static Point ExactDual(const Triangulation& t, typename Triangulation::Cell_handle c)
   {
-    return c->circumcenter();
+    return t.geom_traits().construct_circumcenter_3_object()(
+      c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), true);
+  }
+  /// A point of the facet's dual line: the center of its circumcircle.
+  static Vec3 FacetCenter(const Triangulation&, const Site& p, const Site& q, const Site& r)
+  {
+    const Vec3 a = ToVec(p);
+    const Vec3 u = ToVec(q) - a, v = ToVec(r) - a;
+    const Vec3 w = u.cross(v);
+    return a + (u.squaredNorm() * v.cross(w) + v.squaredNorm() * w.cross(u)) / (2.0 * w.squaredNorm());
+  }
+  /// Exact sign of (radius² of the facet's circumsphere at its center) - |center - s|².
+  static int SphereSide(const Triangulation& t, const Site& p, const Site& q, const Site& r, const Site& s)
+  {
+    const auto side = t.geom_traits().side_of_bounded_sphere_3_object()(p, q, r, s);
+    return side == CGAL::ON_BOUNDED_SIDE ? 1 : side == CGAL::ON_BOUNDARY ? 0 : -1;
   }
 };
 
@@ -83,8 +99,7 @@ struct Regular
   using Traits = CGAL::Robust_weighted_circumcenter_filtered_traits_3<Kernel>;
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Traits,
     CGAL::Regular_triangulation_vertex_base_3<Traits>>;
-  using Cb = CGAL::Regular_triangulation_cell_base_with_weighted_circumcenter_3<Traits,
-    CGAL::Regular_triangulation_cell_base_3<Traits>>;
+  using Cb = CGAL::Regular_triangulation_cell_base_3<Traits>;
   using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using Triangulation = CGAL::Regular_triangulation_3<Traits, Tds>;
   using Site = Kernel::Weighted_point_3;
@@ -92,9 +107,21 @@ struct Regular
   static Point Bare(const Site& s) { return s.point(); }
   static double Weight(const Site& s) { return s.weight(); }
   static Site MakeSite(const Vec3& p, double weight) { return Site(ToPoint(p), weight); }
-  static Point Dual(const Triangulation& t, typename Triangulation::Cell_handle c)
+  static Point ExactDual(const Triangulation& t, typename Triangulation::Cell_handle c)
   {
-    return c->weighted_circumcenter(t.geom_traits());
+    return t.geom_traits().construct_weighted_circumcenter_3_object()(
+      c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), true);
+  }
+  /// A point of the facet's dual line: the weighted circumcenter of its three vertices.
+  static Vec3 FacetCenter(const Triangulation& t, const Site& p, const Site& q, const Site& r)
+  {
+    return ToVec(t.geom_traits().construct_weighted_circumcenter_3_object()(p, q, r));
+  }
+  /// Exact sign of the weighted analogue: s against the facet's smallest orthogonal sphere.
+  static int SphereSide(const Triangulation& t, const Site& p, const Site& q, const Site& r, const Site& s)
+  {
+    const auto side = t.geom_traits().power_side_of_bounded_power_sphere_3_object()(p, q, r, s);
+    return side == CGAL::ON_BOUNDED_SIDE ? 1 : side == CGAL::ON_BOUNDARY ? 0 : -1;
   }
 };
 
@@ -235,6 +262,13 @@ public:
       }
     }
     return false;
+  }
+
+  /// True while the facet popped with this stamp is still restricted and unchanged.
+  bool IsUnchanged(const FacetKey& key, std::uint64_t stamp) const
+  {
+    const auto found = this->Restricted.find(key);
+    return found != this->Restricted.end() && found->second.Stamp == stamp;
   }
 
   /// Re-evaluates every restricted facet against a (new) criterion.
@@ -384,35 +418,84 @@ private:
       }
     }
     const CellHandle n = c->neighbor(i);
-    Vec3 a, b;
+    const Site& s0 = c->vertex((i + 1) & 3)->point();
+    const Site& s1 = c->vertex((i + 2) & 3)->point();
+    const Site& s2 = c->vertex((i + 3) & 3)->point();
+    RestrictedFacet record;
+    record.Vertices = { ToVec(Kind::Bare(s0)), ToVec(Kind::Bare(s1)), ToVec(Kind::Bare(s2)) };
+    // The dual edge lies on the line through the facet's (weighted) circumcenter, normal to
+    // the facet. Its ends can be 1e13 away (circumcenters of nearly flat tetrahedra, many
+    // points on a flat part of S), so the part inside the region is rebuilt from that nearby
+    // anchor along the normal: only the parameters of the ends come from the far points.
+    const Vec3 anchor = Kind::FacetCenter(this->Tr, s0, s1, s2);
+    Vec3 normal = (record.Vertices[1] - record.Vertices[0]).cross(record.Vertices[2] - record.Vertices[0]);
+    const double norm = normal.norm();
+    if (!(norm > 0.0) || !anchor.allFinite())
+    {
+      return;
+    }
+    normal /= norm;
+    const double reach = (anchor - 0.5 * (this->Region.Low + this->Region.High)).norm() + this->Region.Diagonal();
+    // Where a cell's (weighted) circumcenter lies on that line: t = (power of the cell's
+    // fourth vertex s against the facet's smallest sphere) / (2 n·(anchor - s)). When s is
+    // nearly on the facet's plane or sphere that quotient (and any floating-point
+    // circumcenter) is unreliable, and a wrong t gives a wrong dual edge, hence a surface
+    // ball that is not empty; then the circumcenter is computed exactly. Far beyond the
+    // region only the side matters, and it is taken from exact predicates.
+    const auto& traits = this->Tr.geom_traits();
+    const double squaredRadius0 = (anchor - record.Vertices[0]).squaredNorm() - Kind::Weight(s0);
+    auto axisParameter = [&](CellHandle cell, int opposite) {
+      const Site& apex = cell->vertex(opposite)->point();
+      const Vec3 sv = ToVec(Kind::Bare(apex));
+      const double squaredDistance = (anchor - sv).squaredNorm();
+      const double numerator = squaredRadius0 - squaredDistance + Kind::Weight(apex);
+      const double denominator = 2.0 * normal.dot(anchor - sv);
+      const double numeratorScale = std::abs(squaredRadius0) + squaredDistance + std::abs(Kind::Weight(apex));
+      const double denominatorScale = 2.0 * std::sqrt(squaredDistance);
+      double t;
+      if (std::abs(numerator) > 1e-8 * numeratorScale && std::abs(denominator) > 1e-8 * denominatorScale)
+      {
+        t = numerator / denominator;
+      }
+      else
+      {
+        t = (ToVec(Kind::ExactDual(this->Tr, cell)) - anchor).dot(normal);
+      }
+      if (std::isfinite(t) && std::abs(t) <= reach)
+      {
+        return t;
+      }
+      const auto orientation = traits.orientation_3_object()(
+        Kind::Bare(s0), Kind::Bare(s1), Kind::Bare(s2), Kind::Bare(apex));
+      const int sign = Kind::SphereSide(this->Tr, s0, s1, s2, apex) * (orientation == CGAL::POSITIVE ? -1 : 1);
+      return 2.0 * reach * sign;
+    };
+    double ta, tb;
     if (!this->Tr.is_infinite(c) && !this->Tr.is_infinite(n))
     {
-      a = ToVec(Kind::Dual(this->Tr, c));
-      b = ToVec(Kind::Dual(this->Tr, n));
+      ta = axisParameter(c, i);
+      tb = axisParameter(n, n->index(c));
     }
     else
     {
       // Convex-hull facet: its dual is the ray from the finite cell's center, outward.
       const CellHandle finite = this->Tr.is_infinite(c) ? n : c;
       const int j = finite->index(this->Tr.is_infinite(c) ? c : n);
-      a = ToVec(Kind::Dual(this->Tr, finite));
-      const Vec3 p = ToVec(Kind::Bare(finite->vertex((j + 1) & 3)->point()));
-      const Vec3 q = ToVec(Kind::Bare(finite->vertex((j + 2) & 3)->point()));
-      const Vec3 r = ToVec(Kind::Bare(finite->vertex((j + 3) & 3)->point()));
-      const Vec3 apex = ToVec(Kind::Bare(finite->vertex(j)->point()));
-      Vec3 normal = (q - p).cross(r - p);
-      if (normal.dot(p - apex) < 0.0)
+      // Outward = away from the apex, decided exactly: a flat cell's apex is almost on the
+      // facet's plane.
+      const auto orientation = traits.orientation_3_object()(Kind::Bare(s0), Kind::Bare(s1),
+        Kind::Bare(s2), Kind::Bare(finite->vertex(j)->point()));
+      ta = axisParameter(finite, j);
+      tb = orientation == CGAL::POSITIVE ? -reach : reach;
+      if ((tb > 0.0 && ta > reach) || (tb < 0.0 && ta < -reach))
       {
-        normal = -normal;
+        return; // the ray starts beyond the region
       }
-      const double norm = normal.norm();
-      if (!(norm > 0.0))
-      {
-        return;
-      }
-      const double reach = (a - 0.5 * (this->Region.Low + this->Region.High)).norm() + this->Region.Diagonal();
-      b = a + (2.0 * reach / norm) * normal;
     }
+    ta = std::clamp(ta, -reach, reach);
+    tb = std::clamp(tb, -reach, reach);
+    Vec3 a = anchor + ta * normal;
+    Vec3 b = anchor + tb * normal;
     if (!this->Region.Clip(a, b))
     {
       return;
@@ -423,10 +506,6 @@ private:
     {
       return;
     }
-    RestrictedFacet record;
-    const Site& s0 = c->vertex((i + 1) & 3)->point();
-    record.Vertices = { ToVec(Kind::Bare(s0)), ToVec(Kind::Bare(c->vertex((i + 2) & 3)->point())),
-      ToVec(Kind::Bare(c->vertex((i + 3) & 3)->point())) };
     record.SquaredRadius = -1.0;
     for (const Vec3& hit : this->Hits)
     {

@@ -7,7 +7,9 @@
 
 #include "Common/Geometry.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -63,21 +65,33 @@ public:
 
 inline bool Box3::Clip(Vec3& a, Vec3& b) const
 {
+  // Parametrised from the end nearer the box: a dual edge can start at the circumcenter of a
+  // nearly flat tetrahedron, 1e13 away, and a + t (b - a) would then lose every digit that
+  // matters inside the box.
+  const Vec3 middle = 0.5 * (this->Low + this->High);
+  const bool swapped = (a - middle).squaredNorm() > (b - middle).squaredNorm();
+  const Vec3 base = swapped ? b : a;
+  const Vec3 other = swapped ? a : b;
+  const double length = (other - base).norm();
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return length == 0.0 && this->Contains(base);
+  }
+  const Vec3 d = (other - base) / length;
   double t0 = 0.0;
-  double t1 = 1.0;
-  const Vec3 d = b - a;
+  double t1 = length;
   for (int axis = 0; axis < 3; ++axis)
   {
     if (d[axis] == 0.0)
     {
-      if (a[axis] < this->Low[axis] || a[axis] > this->High[axis])
+      if (base[axis] < this->Low[axis] || base[axis] > this->High[axis])
       {
         return false;
       }
       continue;
     }
-    double tl = (this->Low[axis] - a[axis]) / d[axis];
-    double th = (this->High[axis] - a[axis]) / d[axis];
+    double tl = (this->Low[axis] - base[axis]) / d[axis];
+    double th = (this->High[axis] - base[axis]) / d[axis];
     if (tl > th)
     {
       std::swap(tl, th);
@@ -89,9 +103,10 @@ inline bool Box3::Clip(Vec3& a, Vec3& b) const
       return false;
     }
   }
-  const Vec3 start = a + t0 * d;
-  b = a + t1 * d;
-  a = start;
+  const Vec3 first = base + t0 * d;
+  const Vec3 second = base + t1 * d;
+  a = swapped ? second : first;
+  b = swapped ? first : second;
   return true;
 }
 } // namespace faithful
