@@ -7,6 +7,9 @@ target_compile_definitions(FaithfulTestSupport PUBLIC
   "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")
 
 set(faithful_vtk_tests
+  TestLipschitzChewMesher
+  TestLipschitzChewMesherBadInput
+  TestLipschitzChewMesherInvariance
   TestNoisyCurveReconstruction
   TestNoisyCurveReconstructionBadInput
   TestNoisyCurveReconstructionInvariance)
@@ -14,7 +17,7 @@ list(TRANSFORM faithful_vtk_tests APPEND ".cxx" OUTPUT_VARIABLE faithful_vtk_tes
 create_test_sourcelist(faithful_vtk_test_sources FaithfulFiltersCxxTests.cxx ${faithful_vtk_test_files})
 add_executable(FaithfulFiltersCxxTests ${faithful_vtk_test_sources})
 target_link_libraries(FaithfulFiltersCxxTests PRIVATE Faithful::Filters FaithfulTestSupport
-  VTK::FiltersCore VTK::FiltersGeneral VTK::CommonTransforms)
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms)
 vtk_module_autoinit(TARGETS FaithfulFiltersCxxTests MODULES Faithful::Filters VTK::IOXML)
 foreach (test IN LISTS faithful_vtk_tests)
   add_test(NAME "Filters.${test}" COMMAND FaithfulFiltersCxxTests ${test})

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Small helpers shared by the VTK filter tests: read the "x y" sample files of
-// Testing/Data, and collect the errors and warnings a filter reports.
+// Small helpers shared by the VTK filter tests: read the "x y" sample files and the OFF
+// meshes of Testing/Data, and collect the errors and warnings a filter reports.
 #pragma once
 
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -42,6 +43,40 @@ inline vtkSmartPointer<vtkPolyData> ReadPointFile(const std::string& name)
   }
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(points);
+  return data;
+}
+
+/// A polygon mesh from an OFF file of Testing/Data (VTK 9.1 has no OFF reader).
+inline vtkSmartPointer<vtkPolyData> ReadOffFile(const std::string& name)
+{
+  std::ifstream in(std::string(FAITHFUL_TEST_DATA_DIR) + "/" + name);
+  std::string header;
+  vtkIdType vertices = 0, faces = 0, edges = 0;
+  in >> header >> vertices >> faces >> edges;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType i = 0; i < vertices; ++i)
+  {
+    double p[3];
+    in >> p[0] >> p[1] >> p[2];
+    points->InsertNextPoint(p);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    vtkIdType count = 0;
+    in >> count;
+    polys->InsertNextCell(count);
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      vtkIdType id;
+      in >> id;
+      polys->InsertCellPoint(id);
+    }
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
   return data;
 }
 

@@ -107,6 +107,56 @@ PointList<3> SparseInitialPoints(const SurfaceSample& sample, double separation)
   return chosen;
 }
 
+/// The mesher runs on a copy of the problem centred at the origin with a unit bounding-box
+/// diagonal, so its output does not depend on the position or the scale of the input (and
+/// coordinates of 1e9 keep their digits); lengths in the result are mapped back.
+struct Normalization
+{
+  Vec3 Center = Vec3::Zero();
+  double Scale = 1.0; ///< input = Center + Scale * normalized
+
+  explicit Normalization(const Box3& box)
+    : Center(0.5 * (box.Low + box.High))
+    , Scale(box.Diagonal())
+  {
+    if (!(this->Scale > 0.0) || !std::isfinite(this->Scale) || !this->Center.allFinite())
+    {
+      throw InputError{ "the input's bounding box is empty, a single point or not finite" };
+    }
+  }
+  Vec3 ToNormalized(const Vec3& p) const { return (p - this->Center) / this->Scale; }
+  Vec3 FromNormalized(const Vec3& q) const { return this->Center + this->Scale * q; }
+  Box3 ToNormalized(const Box3& box) const
+  {
+    Box3 result;
+    result.Low = this->ToNormalized(box.Low);
+    result.High = this->ToNormalized(box.High);
+    return result;
+  }
+  ChewParameters ToNormalized(ChewParameters parameters) const
+  {
+    parameters.Epsilon /= this->Scale;
+    return parameters;
+  }
+  void FromNormalized(ChewResult& result) const
+  {
+    for (Vec3& p : result.Mesh.Points)
+    {
+      p = this->FromNormalized(p);
+    }
+    for (double& r : result.BallRadius)
+    {
+      r *= this->Scale;
+    }
+    LipschitzCertificate& c = result.Certificate;
+    for (double* length : { &c.LipschitzRadius, &c.SampleSpacing, &c.TheoremEpsilonBound,
+           &c.Epsilon, &c.HausdorffBound, &c.MaxSurfaceBallRadius })
+    {
+      *length *= this->Scale;
+    }
+  }
+};
+
 void CheckParameters(const ChewParameters& parameters)
 {
   if (parameters.Epsilon < 0.0 || !std::isfinite(parameters.Epsilon))
@@ -230,7 +280,7 @@ ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertifi
     std::ostringstream message;
     message << "the point cap (" << parameters.MaxNumberOfPoints
             << ") was reached before every facet met the criteria; the mesh is what was built "
-               "so far (epsilon = " << epsilon << ")";
+               "so far";
     result.Warnings.push_back(message.str());
   }
   if (!result.Topology.IsClosedManifold())
@@ -251,11 +301,24 @@ ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertifi
 } // namespace
 
 ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
-  const std::function<Vec3(const Vec3&)>& gradient, const Box3& bounds,
-  const ChewParameters& parameters, const ProgressCallback& progress)
+  const std::function<Vec3(const Vec3&)>& gradient, const Box3& inputBounds,
+  const ChewParameters& inputParameters, const ProgressCallback& progress)
 {
-  CheckParameters(parameters);
-  ImplicitSurfaceOracle oracle(f, gradient, bounds);
+  CheckParameters(inputParameters);
+  if (inputBounds.IsEmpty())
+  {
+    throw InputError{ "the bounds of the implicit surface are empty or inverted" };
+  }
+  const Normalization frame(inputBounds);
+  const Box3 bounds = frame.ToNormalized(inputBounds);
+  const ChewParameters parameters = frame.ToNormalized(inputParameters);
+  ImplicitSurfaceOracle::Gradient normalizedGradient;
+  if (gradient)
+  {
+    normalizedGradient = [&](const Vec3& q) { return gradient(frame.FromNormalized(q)); };
+  }
+  ImplicitSurfaceOracle oracle([&](const Vec3& q) { return f(frame.FromNormalized(q)); },
+    normalizedGradient, bounds);
   const double spacing = parameters.RelativeSampleSpacing * bounds.Diagonal();
   ImplicitSurvey survey;
   SurfaceSample sample = oracle.Survey(spacing, 400, survey);
@@ -281,14 +344,35 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
       "the bounds cut the surface (the function changes sign on the faces of the bounds): the "
       "result is open there");
   }
+  frame.FromNormalized(result);
   return result;
 }
 
 ChewResult MeshTriangleSurface(
-  const TriangleMesh& mesh, const ChewParameters& parameters, const ProgressCallback& progress)
+  const TriangleMesh& inputMesh, const ChewParameters& inputParameters, const ProgressCallback& progress)
 {
-  CheckParameters(parameters);
-  const TriangleMeshOracle oracle(mesh);
+  CheckParameters(inputParameters);
+  if (inputMesh.Points.empty() || inputMesh.Triangles.empty())
+  {
+    throw InputError{ "the input mesh has no triangles" };
+  }
+  Box3 box;
+  for (const Vec3& p : inputMesh.Points)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the input mesh has NaN or infinite coordinates" };
+    }
+    box.Add(p);
+  }
+  const Normalization frame(box);
+  const ChewParameters parameters = frame.ToNormalized(inputParameters);
+  TriangleMesh mesh = inputMesh;
+  for (Vec3& p : mesh.Points)
+  {
+    p = frame.ToNormalized(p);
+  }
+  const TriangleMeshOracle oracle(std::move(mesh));
   const MeshTopology& topology = oracle.Topology();
   std::vector<std::string> warnings;
   if (!topology.IsClosedManifold())
@@ -309,6 +393,7 @@ ChewResult MeshTriangleSurface(
   SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(), oracle.Area() };
   ChewResult result = MeshSurface(surface, Certify(surface, parameters), parameters, progress);
   result.Warnings.insert(result.Warnings.begin(), warnings.begin(), warnings.end());
+  frame.FromNormalized(result);
   return result;
 }
 } // namespace faithful

@@ -177,6 +177,7 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
   certificate.PreconditionsHold = certificate.TheoremEpsilonBound > 0.0 &&
     certificate.Theta < thetaMax && certificate.Epsilon < certificate.TheoremEpsilonBound;
   certificate.HausdorffBound = certificate.Epsilon * ChewTheoremHausdorffFactor(std::min(certificate.Theta, thetaMax));
+  explanation << " (lengths relative to the bounding-box diagonal)";
   certificate.Explanation = explanation.str();
   return certificate;
 }

@@ -28,6 +28,7 @@
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/hilbert_sort.h>
 
 #include <algorithm>
 #include <array>
@@ -35,6 +36,7 @@
 #include <cstdint>
 #include <functional>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -134,7 +136,9 @@ public:
   using VertexHandle = typename Triangulation::Vertex_handle;
   using CellHandle = typename Triangulation::Cell_handle;
   using Facet = typename Triangulation::Facet;
-  /// The three vertices of a facet, sorted by address: the same key from either cell.
+  /// The three vertices of a facet, sorted by their insertion number (vertex info): the
+  /// same key from either cell, and the same from run to run (addresses are not), so that
+  /// every facet is computed in one canonical vertex order and the output is reproducible.
   using FacetKey = std::array<VertexHandle, 3>;
 
   struct FacetKeyHash
@@ -144,7 +148,7 @@ public:
       std::size_t h = 0;
       for (const VertexHandle& v : key)
       {
-        h ^= std::hash<const void*>()(&*v) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+        h ^= std::hash<std::uint32_t>()(v->info()) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
       }
       return h;
     }
@@ -175,11 +179,22 @@ public:
   const Triangulation& GetTriangulation() const { return this->Tr; }
   const SurfaceOracle& GetOracle() const { return this->Oracle; }
 
-  /// Bulk insertion (spatially sorted), then one scan of all facets. Returns false when the
-  /// sites do not span 3D (the triangulation has no tetrahedron).
+  /// Insertion along a Hilbert curve (deterministic, unlike CGAL's randomised range
+  /// insertion), then one scan of all facets. Returns false when the sites do not span 3D.
   bool InsertInitial(std::vector<Site> sites)
   {
-    this->Tr.insert(sites.begin(), sites.end()); // spatially sorted by CGAL
+    CGAL::hilbert_sort(sites.begin(), sites.end(), this->Tr.geom_traits());
+    VertexHandle hint;
+    for (const Site& site : sites)
+    {
+      const std::size_t before = this->Tr.number_of_vertices();
+      const VertexHandle v = hint == VertexHandle() ? this->Tr.insert(site) : this->Tr.insert(site, hint->cell());
+      if (v != VertexHandle() && this->Tr.number_of_vertices() > before)
+      {
+        v->info() = this->NextId++;
+        hint = v;
+      }
+    }
     if (this->Tr.dimension() < 3)
     {
       return false;
@@ -219,6 +234,7 @@ public:
     }
     const VertexHandle v = this->Tr.insert_in_hole(site, this->Conflicts.begin(),
       this->Conflicts.end(), this->Boundary.front().first, this->Boundary.front().second);
+    v->info() = this->NextId++;
     this->RegisterStar(v);
     return v;
   }
@@ -282,7 +298,7 @@ public:
       facet.Stamp = ++this->Clock;
       if (facet.Priority > 0.0)
       {
-        this->Queue.push({ facet.Priority, key, facet.Stamp });
+        this->Queue.push({ facet.Priority, key, facet.Stamp, Ids(key) });
       }
     }
   }
@@ -322,14 +338,26 @@ public:
   RestrictedMesh Extract() const
   {
     RestrictedMesh result;
-    std::unordered_map<const void*, std::uint32_t> index;
-    index.reserve(this->Restricted.size());
-    for (const auto& [key, facet] : this->Restricted)
+    std::vector<const typename decltype(this->Restricted)::value_type*> facets;
+    facets.reserve(this->Restricted.size());
+    for (const auto& entry : this->Restricted)
     {
+      facets.push_back(&entry);
+    }
+    std::sort(facets.begin(), facets.end(), [](const auto* a, const auto* b) {
+      return std::make_tuple(a->first[0]->info(), a->first[1]->info(), a->first[2]->info()) <
+        std::make_tuple(b->first[0]->info(), b->first[1]->info(), b->first[2]->info());
+    });
+    std::unordered_map<std::uint32_t, std::uint32_t> index;
+    index.reserve(this->Restricted.size());
+    for (const auto* entry : facets)
+    {
+      const FacetKey& key = entry->first;
+      const RestrictedFacet& facet = entry->second;
       Triangle triangle;
       for (int k = 0; k < 3; ++k)
       {
-        const auto inserted = index.emplace(&*key[k], static_cast<std::uint32_t>(result.Mesh.Points.size()));
+        const auto inserted = index.emplace(key[k]->info(), static_cast<std::uint32_t>(result.Mesh.Points.size()));
         if (inserted.second)
         {
           result.Mesh.Points.push_back(ToVec(Kind::Bare(key[k]->point())));
@@ -373,14 +401,31 @@ private:
     double Priority;
     FacetKey Key;
     std::uint64_t Stamp;
-    bool operator<(const QueueEntry& other) const { return this->Priority < other.Priority; }
+    std::array<std::uint32_t, 3> Ids;
+    /// Equal priorities (symmetric configurations on flat or grid-aligned parts) are broken
+    /// by the facet's vertex numbers, so the order never depends on the order of pushes
+    /// (which follows CGAL's randomised point location).
+    bool operator<(const QueueEntry& other) const
+    {
+      if (this->Priority != other.Priority)
+      {
+        return this->Priority < other.Priority;
+      }
+      return std::make_tuple(this->Ids[0], this->Ids[1], this->Ids[2]) >
+        std::make_tuple(other.Ids[0], other.Ids[1], other.Ids[2]);
+    }
   };
+
+  static std::array<std::uint32_t, 3> Ids(const FacetKey& key)
+  {
+    return { key[0]->info(), key[1]->info(), key[2]->info() };
+  }
 
   FacetKey Key(CellHandle c, int i) const
   {
     FacetKey key = { c->vertex((i + 1) & 3), c->vertex((i + 2) & 3), c->vertex((i + 3) & 3) };
     std::sort(key.begin(), key.end(),
-      [](const VertexHandle& a, const VertexHandle& b) { return &*a < &*b; });
+      [](const VertexHandle& a, const VertexHandle& b) { return a->info() < b->info(); });
     return key;
   }
 
@@ -418,9 +463,10 @@ private:
       }
     }
     const CellHandle n = c->neighbor(i);
-    const Site& s0 = c->vertex((i + 1) & 3)->point();
-    const Site& s1 = c->vertex((i + 2) & 3)->point();
-    const Site& s2 = c->vertex((i + 3) & 3)->point();
+    const FacetKey key = this->Key(c, i);
+    const Site& s0 = key[0]->point();
+    const Site& s1 = key[1]->point();
+    const Site& s2 = key[2]->point();
     RestrictedFacet record;
     record.Vertices = { ToVec(Kind::Bare(s0)), ToVec(Kind::Bare(s1)), ToVec(Kind::Bare(s2)) };
     // The dual edge lies on the line through the facet's (weighted) circumcenter, normal to
@@ -492,8 +538,13 @@ private:
         return; // the ray starts beyond the region
       }
     }
+    // Ascending along the normal, whichever cell the facet was reached from.
     ta = std::clamp(ta, -reach, reach);
     tb = std::clamp(tb, -reach, reach);
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
     Vec3 a = anchor + ta * normal;
     Vec3 b = anchor + tb * normal;
     if (!this->Region.Clip(a, b))
@@ -520,11 +571,10 @@ private:
     }
     record.Priority = this->Bad(record);
     record.Stamp = ++this->Clock;
-    const FacetKey key = this->Key(c, i);
     this->Restricted[key] = record;
     if (record.Priority > 0.0)
     {
-      this->Queue.push({ record.Priority, key, record.Stamp });
+      this->Queue.push({ record.Priority, key, record.Stamp, Ids(key) });
     }
   }
 
@@ -535,6 +585,7 @@ private:
   std::unordered_map<FacetKey, RestrictedFacet, FacetKeyHash> Restricted;
   std::priority_queue<QueueEntry> Queue;
   std::uint64_t Clock = 0;
+  std::uint32_t NextId = 0;
   std::vector<Facet> Boundary;
   std::vector<CellHandle> Conflicts;
   std::vector<CellHandle> Star;

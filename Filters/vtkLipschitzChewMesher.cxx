@@ -1,0 +1,255 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkLipschitzChewMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImplicitFunction.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTriangleFilter.h"
+
+#include "LipschitzMesher/ChewMesher.h"
+
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkLipschitzChewMesher);
+vtkCxxSetObjectMacro(vtkLipschitzChewMesher, ImplicitFunction, vtkImplicitFunction);
+
+namespace
+{
+void AddFieldValue(vtkPolyData* output, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, value);
+  output->GetFieldData()->AddArray(array);
+}
+
+constexpr double Degrees = 180.0 / 3.14159265358979323846;
+} // namespace
+
+vtkLipschitzChewMesher::vtkLipschitzChewMesher()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkLipschitzChewMesher::~vtkLipschitzChewMesher()
+{
+  this->SetImplicitFunction(nullptr);
+}
+
+vtkMTimeType vtkLipschitzChewMesher::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->ImplicitFunction)
+  {
+    time = std::max(time, this->ImplicitFunction->GetMTime());
+  }
+  return time;
+}
+
+int vtkLipschitzChewMesher::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkLipschitzChewMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  this->UsedEpsilon = 0.0;
+  if (!output)
+  {
+    vtkErrorMacro("Missing output data object.");
+    return 0;
+  }
+
+  faithful::ChewParameters parameters;
+  parameters.Epsilon = this->Epsilon;
+  parameters.MaxRadiusEdgeRatio = this->MaxRadiusEdgeRatio;
+  parameters.MaxNumberOfPoints = static_cast<std::size_t>(
+    std::min<vtkIdType>(this->MaxNumberOfPoints, std::numeric_limits<std::uint32_t>::max() / 2));
+  parameters.RelativeSampleSpacing = this->RelativeSampleSpacing;
+  const faithful::ProgressCallback progress = [this](double fraction) {
+    this->UpdateProgress(fraction);
+    return this->GetAbortExecute() == 0;
+  };
+
+  faithful::ChewResult result;
+  try
+  {
+    if (this->ImplicitFunction)
+    {
+      if (input && input->GetNumberOfPoints() > 0)
+      {
+        vtkWarningMacro("Both an implicit function and an input mesh are given; the implicit "
+                        "function is meshed.");
+      }
+      faithful::Box3 bounds;
+      bounds.Low = faithful::Vec3(this->Bounds[0], this->Bounds[2], this->Bounds[4]);
+      bounds.High = faithful::Vec3(this->Bounds[1], this->Bounds[3], this->Bounds[5]);
+      if (bounds.IsEmpty() || !(bounds.Diagonal() > 0.0) || !std::isfinite(bounds.Diagonal()))
+      {
+        vtkErrorMacro("SetBounds(xmin, xmax, ymin, ymax, zmin, zmax) must give the finite, "
+                      "non-empty region that holds the implicit surface.");
+        return 1;
+      }
+      vtkImplicitFunction* function = this->ImplicitFunction;
+      result = faithful::MeshImplicitSurface(
+        [function](const faithful::Vec3& p) {
+          double x[3] = { p.x(), p.y(), p.z() };
+          return function->FunctionValue(x);
+        },
+        // No gradient: VTK's are not all outward (vtkBox inside a vtkImplicitBoolean), so the
+        // oracle takes central differences of the value.
+        {}, bounds, parameters, progress);
+    }
+    else
+    {
+      if (!input || input->GetNumberOfPoints() == 0)
+      {
+        vtkErrorMacro("Nothing to mesh: give a closed triangle mesh on input port 0 or an "
+                      "implicit function with SetImplicitFunction and SetBounds.");
+        return 1;
+      }
+      if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+      {
+        vtkErrorMacro("The input has no polygons or triangle strips: it is not a surface mesh.");
+        return 1;
+      }
+      if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
+      {
+        vtkWarningMacro("The input's vertices and lines are ignored; only its polygons are the surface.");
+      }
+      // Polygons and strips become triangles; vertices and lines are dropped.
+      vtkNew<vtkPolyData> surfaceOnly;
+      surfaceOnly->SetPoints(input->GetPoints());
+      surfaceOnly->SetPolys(input->GetPolys());
+      surfaceOnly->SetStrips(input->GetStrips());
+      vtkNew<vtkTriangleFilter> triangulate;
+      triangulate->SetInputData(surfaceOnly);
+      triangulate->PassVertsOff();
+      triangulate->PassLinesOff();
+      triangulate->Update();
+      vtkPolyData* triangles = triangulate->GetOutput();
+      faithful::TriangleMesh mesh;
+      mesh.Points.resize(triangles->GetNumberOfPoints());
+      for (vtkIdType i = 0; i < triangles->GetNumberOfPoints(); ++i)
+      {
+        triangles->GetPoint(i, mesh.Points[i].data());
+      }
+      const vtkIdType* ids = nullptr;
+      vtkIdType count = 0;
+      vtkCellArray* polys = triangles->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+      {
+        if (count == 3)
+        {
+          mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]),
+            static_cast<std::uint32_t>(ids[1]), static_cast<std::uint32_t>(ids[2]) });
+        }
+      }
+      result = faithful::MeshTriangleSurface(mesh, parameters, progress);
+    }
+  }
+  catch (const faithful::Aborted&)
+  {
+    vtkWarningMacro("Aborted: the output is empty.");
+    return 1;
+  }
+  catch (const faithful::InputError& e)
+  {
+    vtkErrorMacro(<< e.Message);
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Meshing failed: " << e.what());
+    return 1;
+  }
+  for (const std::string& warning : result.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(result.Mesh.Points.size()));
+  vtkNew<vtkDoubleArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(points->GetNumberOfPoints());
+  for (std::size_t i = 0; i < result.Mesh.Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), result.Mesh.Points[i].data());
+    normals->SetTuple(static_cast<vtkIdType>(i), result.Normals[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(result.Mesh.Triangles.size()),
+    3 * static_cast<vtkIdType>(result.Mesh.Triangles.size()));
+  vtkNew<vtkDoubleArray> ballRadius;
+  ballRadius->SetName("SurfaceBallRadius");
+  ballRadius->SetNumberOfTuples(static_cast<vtkIdType>(result.Mesh.Triangles.size()));
+  for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
+  {
+    const vtkIdType ids[3] = { result.Mesh.Triangles[t][0], result.Mesh.Triangles[t][1],
+      result.Mesh.Triangles[t][2] };
+    polys->InsertNextCell(3, ids);
+    ballRadius->SetValue(static_cast<vtkIdType>(t), result.BallRadius[t]);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->SetNormals(normals);
+  output->GetCellData()->AddArray(ballRadius);
+
+  const faithful::LipschitzCertificate& c = result.Certificate;
+  this->UsedEpsilon = c.Epsilon;
+  AddFieldValue(output, "LipschitzConstant", c.K);
+  AddFieldValue(output, "LipschitzAngle", c.Theta * Degrees);
+  AddFieldValue(output, "LipschitzRadius", c.LipschitzRadius);
+  AddFieldValue(output, "NormalDeviation", c.NormalDeviation < 0.0 ? -1.0 : c.NormalDeviation * Degrees);
+  AddFieldValue(output, "TheoremEpsilonBound", c.TheoremEpsilonBound);
+  AddFieldValue(output, "Epsilon", c.Epsilon);
+  AddFieldValue(output, "EpsilonFromTheorem", c.EpsilonFromTheorem ? 1.0 : 0.0);
+  AddFieldValue(output, "PreconditionsHold", c.PreconditionsHold ? 1.0 : 0.0);
+  AddFieldValue(output, "HausdorffBound", c.HausdorffBound);
+  AddFieldValue(output, "MaxRadiusEdgeRatio", c.MaxRadiusEdgeRatio);
+  AddFieldValue(output, "MinAngle", c.MinAngleDegrees);
+  AddFieldValue(output, "MaxSurfaceBallRadius", c.MaxSurfaceBallRadius);
+  AddFieldValue(output, "PointCapReached", c.PointCapReached ? 1.0 : 0.0);
+  AddFieldValue(output, "ClosedManifold", result.Topology.IsClosedManifold() ? 1.0 : 0.0);
+  AddFieldValue(output, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
+  vtkNew<vtkStringArray> explanation;
+  explanation->SetName("EpsilonChoice");
+  explanation->InsertNextValue(c.Explanation);
+  output->GetFieldData()->AddArray(explanation);
+  return 1;
+}
+
+void vtkLipschitzChewMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "ImplicitFunction: " << this->ImplicitFunction << "\n";
+  os << indent << "Bounds: (" << this->Bounds[0] << ", " << this->Bounds[1] << ", "
+     << this->Bounds[2] << ", " << this->Bounds[3] << ", " << this->Bounds[4] << ", "
+     << this->Bounds[5] << ")\n";
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "MaxRadiusEdgeRatio: " << this->MaxRadiusEdgeRatio << "\n";
+  os << indent << "MaxNumberOfPoints: " << this->MaxNumberOfPoints << "\n";
+  os << indent << "RelativeSampleSpacing: " << this->RelativeSampleSpacing << "\n";
+  os << indent << "UsedEpsilon: " << this->UsedEpsilon << "\n";
+}

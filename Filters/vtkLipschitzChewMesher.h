@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkLipschitzChewMesher
+ * @brief   Chew's furthest-point surface mesher on Lipschitz surfaces (Boissonnat-Oudot).
+ *
+ * Meshes a surface S given either as the zero set of a vtkImplicitFunction inside
+ * SetBounds() (negative inside: spheres, boxes, cylinders, planes and their
+ * vtkImplicitBoolean unions, intersections and differences, creases and corners
+ * included), or as a closed triangle mesh on input port 0 (polygons are triangulated).
+ * An implicit function, when set, takes precedence over the input.
+ *
+ * The restricted Delaunay triangulation of the sample (facets whose dual Voronoi edge
+ * meets S) is refined by inserting the center of the surface Delaunay ball of a restricted
+ * facet whose ball radius exceeds Epsilon or whose radius-edge ratio exceeds 1 (an angle
+ * below 30 degrees), largest ball first, until none is left or MaxNumberOfPoints is reached.
+ *
+ * Epsilon = 0 (default) estimates the Lipschitz constant k = tan(theta) and the Lipschitz
+ * radius lr_k(S) (Theorem 3.3: normals within theta of one direction in every ball of that
+ * radius; for polyhedra also the normal deviation between facets sharing a vertex) and
+ * takes Epsilon just below Theorem 7.1's bound cos^2(theta) / (7 sqrt(1 + cos^4(theta)))
+ * lr_k(S). When no theta below 19.1 degrees works (creases of 90 degrees) a practical
+ * Epsilon is used instead and the certificate says the theorem does not apply (README).
+ * All lengths are derived from the data: the output does not depend on the position,
+ * orientation or scale of the input.
+ *
+ * Output: the restricted Delaunay triangles, oriented outward, with point data Normals
+ * and cell data SurfaceBallRadius. Field data, the certificate: LipschitzConstant,
+ * LipschitzAngle, LipschitzRadius, NormalDeviation (-1 for implicit input),
+ * TheoremEpsilonBound, Epsilon, EpsilonFromTheorem, PreconditionsHold, HausdorffBound,
+ * MaxRadiusEdgeRatio, MinAngle, MaxSurfaceBallRadius, PointCapReached, ClosedManifold,
+ * EulerCharacteristic, and the string EpsilonChoice.
+ */
+
+#ifndef vtkLipschitzChewMesher_h
+#define vtkLipschitzChewMesher_h
+
+#include "FaithfulFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class vtkImplicitFunction;
+
+class FAITHFULFILTERS_EXPORT vtkLipschitzChewMesher : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkLipschitzChewMesher* New();
+  vtkTypeMacro(vtkLipschitzChewMesher, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The surface as the zero set of a function (negative inside); nullptr = use the input. */
+  virtual void SetImplicitFunction(vtkImplicitFunction*);
+  vtkGetObjectMacro(ImplicitFunction, vtkImplicitFunction);
+  ///@}
+
+  ///@{
+  /** Region (xmin, xmax, ymin, ymax, zmin, zmax) that holds the implicit surface. */
+  vtkSetVector6Macro(Bounds, double);
+  vtkGetVector6Macro(Bounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * Chew's size bound: the largest surface-Delaunay-ball radius, in input units.
+   * 0 (default) = from the Lipschitz estimate (Theorem 7.1).
+   */
+  vtkSetClampMacro(Epsilon, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /** Largest radius-edge ratio of an output triangle; 1 (default) = angles >= 30 degrees. */
+  vtkSetClampMacro(MaxRadiusEdgeRatio, double, 1.0, 100.0);
+  vtkGetMacro(MaxRadiusEdgeRatio, double);
+  ///@}
+
+  ///@{
+  /** Refinement stops at this many points and says so. Default 1e6. */
+  vtkSetClampMacro(MaxNumberOfPoints, vtkIdType, 4, VTK_ID_MAX);
+  vtkGetMacro(MaxNumberOfPoints, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * Spacing of the surface sample behind the Lipschitz estimate and the initial points,
+   * relative to the bounding-box diagonal. Default 1/128.
+   */
+  vtkSetClampMacro(RelativeSampleSpacing, double, 1e-4, 0.25);
+  vtkGetMacro(RelativeSampleSpacing, double);
+  ///@}
+
+  /** Epsilon used by the last execution. */
+  vtkGetMacro(UsedEpsilon, double);
+
+  /** Includes the implicit function's modification time. */
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkLipschitzChewMesher();
+  ~vtkLipschitzChewMesher() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkImplicitFunction* ImplicitFunction = nullptr;
+  double Bounds[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+  double Epsilon = 0.0;
+  double MaxRadiusEdgeRatio = 1.0;
+  vtkIdType MaxNumberOfPoints = 1000000;
+  double RelativeSampleSpacing = 1.0 / 128.0;
+  double UsedEpsilon = 0.0;
+
+private:
+  vtkLipschitzChewMesher(const vtkLipschitzChewMesher&) = delete;
+  void operator=(const vtkLipschitzChewMesher&) = delete;
+};
+
+#endif

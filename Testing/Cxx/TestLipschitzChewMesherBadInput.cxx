@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// vtkLipschitzChewMesher on bad input: a clear error or warning, an empty or valid output,
+// never a crash or a hang.
+#include "FaithfulTestData.h"
+
+#include "vtkCellArray.h"
+#include "vtkExecutive.h"
+#include "vtkImplicitFunction.h"
+#include "vtkLipschitzChewMesher.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSphere.h"
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <limits>
+
+namespace
+{
+/// An implicit function that is NaN on part of its domain.
+class NaNSphere : public vtkImplicitFunction
+{
+public:
+  static NaNSphere* New();
+  vtkTypeMacro(NaNSphere, vtkImplicitFunction);
+  using vtkImplicitFunction::EvaluateFunction;
+  double EvaluateFunction(double x[3]) override
+  {
+    return x[0] > 0.5 ? std::numeric_limits<double>::quiet_NaN()
+                      : std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - 1.0;
+  }
+  void EvaluateGradient(double x[3], double g[3]) override
+  {
+    g[0] = x[0], g[1] = x[1], g[2] = x[2];
+  }
+};
+vtkStandardNewMacro(NaNSphere);
+
+struct Outcome
+{
+  std::string Errors;
+  std::string Warnings;
+  vtkIdType Points = 0;
+  vtkIdType Triangles = 0;
+};
+
+Outcome Run(const std::function<void(vtkLipschitzChewMesher*)>& setup)
+{
+  vtkNew<vtkLipschitzChewMesher> mesher;
+  vtkNew<faithful_test::MessageObserver> observer;
+  observer->Watch(mesher);
+  observer->Watch(mesher->GetExecutive());
+  setup(mesher);
+  mesher->Update();
+  return { observer->Errors, observer->Warnings, mesher->GetOutput()->GetNumberOfPoints(),
+    mesher->GetOutput()->GetNumberOfPolys() };
+}
+
+int failures = 0;
+void Expect(bool condition, const std::string& what, const Outcome& o)
+{
+  if (!condition)
+  {
+    ++failures;
+    std::cerr << "FAILED: " << what << "\n  errors: " << o.Errors << "\n  warnings: " << o.Warnings << "\n";
+  }
+}
+
+void ExpectRejected(const std::string& what, const std::string& keyword,
+  const std::function<void(vtkLipschitzChewMesher*)>& setup)
+{
+  const Outcome o = Run(setup);
+  Expect(o.Errors.find(keyword) != std::string::npos, what + ": error mentions '" + keyword + "'", o);
+  Expect(o.Points == 0 && o.Triangles == 0, what + ": output is empty", o);
+}
+
+vtkSmartPointer<vtkPolyData> Tetrahedron(bool closed, double scale = 1.0)
+{
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(scale, 0, 0);
+  points->InsertNextPoint(0, scale, 0);
+  points->InsertNextPoint(0, 0, scale);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
+  for (int f = 0; f < (closed ? 4 : 3); ++f)
+  {
+    polys->InsertNextCell(3, faces[f]);
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(polys);
+  return data;
+}
+} // namespace
+
+int TestLipschitzChewMesherBadInput(int, char*[])
+{
+  const double unitBounds[6] = { -1.3, 1.3, -1.3, 1.3, -1.3, 1.3 };
+  ExpectRejected("nothing to mesh", "Nothing to mesh", [](vtkLipschitzChewMesher*) {});
+  ExpectRejected("empty input", "Nothing to mesh",
+    [](vtkLipschitzChewMesher* m) { m->SetInputData(vtkSmartPointer<vtkPolyData>::New()); });
+  ExpectRejected("points without polygons", "no polygons", [](vtkLipschitzChewMesher* m) {
+    auto data = Tetrahedron(true);
+    data->SetPolys(vtkSmartPointer<vtkCellArray>::New());
+    m->SetInputData(data);
+  });
+  ExpectRejected("NaN coordinates", "NaN", [](vtkLipschitzChewMesher* m) {
+    auto data = Tetrahedron(true);
+    data->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
+    m->SetInputData(data);
+  });
+  ExpectRejected("all points equal", "single point", [](vtkLipschitzChewMesher* m) {
+    m->SetInputData(Tetrahedron(true, 0.0));
+  });
+  ExpectRejected("implicit without bounds", "SetBounds", [](vtkLipschitzChewMesher* m) {
+    vtkNew<vtkSphere> sphere;
+    m->SetImplicitFunction(sphere);
+  });
+  ExpectRejected("no zero set in the bounds", "no zero set", [&](vtkLipschitzChewMesher* m) {
+    vtkNew<vtkSphere> sphere;
+    sphere->SetCenter(10, 10, 10);
+    m->SetImplicitFunction(sphere);
+    m->SetBounds(const_cast<double*>(unitBounds));
+  });
+  ExpectRejected("NaN-returning function", "not finite", [&](vtkLipschitzChewMesher* m) {
+    vtkNew<NaNSphere> sphere;
+    m->SetImplicitFunction(sphere);
+    m->SetBounds(const_cast<double*>(unitBounds));
+  });
+
+  // Bounds that cut the surface: an open result, said so.
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      vtkNew<vtkSphere> sphere;
+      m->SetImplicitFunction(sphere);
+      m->SetBounds(-1.3, 1.3, -1.3, 1.3, -1.3, 0.4);
+      m->SetEpsilon(0.1);
+    });
+    Expect(o.Warnings.find("cut") != std::string::npos && o.Triangles > 0, "cut bounds: warned, open result", o);
+  }
+  // An absurdly small epsilon: the point cap stops refinement and says so.
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      vtkNew<vtkSphere> sphere;
+      m->SetImplicitFunction(sphere);
+      m->SetBounds(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
+      m->SetEpsilon(1e-6);
+      m->SetMaxNumberOfPoints(2000);
+    });
+    Expect(o.Warnings.find("point cap") != std::string::npos && o.Points > 0 && o.Points <= 2000,
+      "tiny epsilon: point cap warned, partial output", o);
+  }
+  // An open mesh and a non-manifold mesh: warned, meshed anyway.
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) { m->SetInputData(Tetrahedron(false)); });
+    Expect(o.Warnings.find("not a closed 2-manifold") != std::string::npos, "open mesh: warned", o);
+  }
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      auto data = Tetrahedron(true);
+      // A fin: a fifth point and a triangle on the edge (0, 1), which then has three.
+      data->GetPoints()->InsertNextPoint(0.5, -0.5, -0.5);
+      const vtkIdType fin[3] = { 0, 1, 4 };
+      data->GetPolys()->InsertNextCell(3, fin);
+      m->SetInputData(data);
+    });
+    Expect(o.Warnings.find("not a closed 2-manifold") != std::string::npos, "non-manifold mesh: warned", o);
+  }
+  // A self-intersecting mesh: two interpenetrating tetrahedra.
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      auto data = Tetrahedron(true);
+      const vtkIdType offset = data->GetNumberOfPoints();
+      for (int i = 0; i < 4; ++i)
+      {
+        double p[3];
+        data->GetPoint(i, p);
+        data->GetPoints()->InsertNextPoint(p[0] + 0.3, p[1] + 0.2, p[2] + 0.1);
+      }
+      const vtkIdType faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
+      for (const auto& f : faces)
+      {
+        const vtkIdType shifted[3] = { f[0] + offset, f[1] + offset, f[2] + offset };
+        data->GetPolys()->InsertNextCell(3, shifted);
+      }
+      m->SetInputData(data);
+    });
+    Expect(o.Warnings.find("intersects itself") != std::string::npos, "self-intersecting mesh: warned", o);
+  }
+  return failures == 0 ? 0 : 1;
+}
