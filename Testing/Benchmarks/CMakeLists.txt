@@ -3,3 +3,8 @@
 add_executable(BenchmarkNoisyCurves BenchmarkNoisyCurves.cxx)
 target_include_directories(BenchmarkNoisyCurves PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(BenchmarkNoisyCurves PRIVATE FaithfulCore CGAL::CGAL)
+
+add_executable(BenchmarkChewMesher BenchmarkChewMesher.cxx)
+target_include_directories(BenchmarkChewMesher PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_link_libraries(BenchmarkChewMesher PRIVATE FaithfulCore CGAL::CGAL)
+target_compile_definitions(BenchmarkChewMesher PRIVATE "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")
