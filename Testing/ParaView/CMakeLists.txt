@@ -18,7 +18,12 @@ add_test(NAME ParaView.PluginCurves
           "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_curves.py"
           "$<TARGET_FILE:FaithfulPlugin>"
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(ParaView.PluginCurves PROPERTIES
+add_test(NAME ParaView.PluginLipschitz
+  COMMAND "${FAITHFUL_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_lipschitz.py"
+          "$<TARGET_FILE:FaithfulPlugin>"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(ParaView.PluginCurves ParaView.PluginLipschitz PROPERTIES
   TIMEOUT 300
   LABELS "ParaView"
   # Debian's pvbatch initialises Open MPI (one rank, no mpiexec); tests run as root,

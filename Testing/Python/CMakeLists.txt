@@ -11,11 +11,18 @@ set(faithful_python_env
 add_test(NAME Python.NoisyCurveReconstruction
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_noisy_curve_reconstruction.py")
 add_test(NAME Python.ExampleImage
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py")
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py"
+    reconstruct_curves.py curves.png reconstruct_curves.png)
+add_test(NAME Python.LipschitzChewMesher
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_lipschitz_chew_mesher.py")
+add_test(NAME Python.ExampleImageLipschitz
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py"
+    mesh_lipschitz_surface.py lipschitz_mesh.png mesh_lipschitz_surface.png)
 add_test(NAME Python.InstalledPackage
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_installed_package.py"
     "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.NoisyCurveReconstruction Python.ExampleImage Python.InstalledPackage
+  Python.LipschitzChewMesher Python.ExampleImageLipschitz
   PROPERTIES ENVIRONMENT "${faithful_python_env}" TIMEOUT 600 LABELS "Python")
 # The installed-package test installs the whole build: keep it apart from the others.
 set_tests_properties(Python.InstalledPackage PROPERTIES RUN_SERIAL ON)

@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Image regression of Examples/Python/reconstruct_curves.py (run under xvfb-run -a).
+"""Image regression of a Python example (run under xvfb-run -a).
 
-The picture is compared with Testing/Baseline/reconstruct_curves.png by vtkImageDifference.
+    test_example_image.py EXAMPLE.py PICTURE.png BASELINE.png
+
+The example writes PICTURE.png, compared with Testing/Baseline/BASELINE.png by vtkImageDifference.
 FAITHFUL_REGENERATE_BASELINES=1 rewrites the baseline and fails on purpose; a missing
 baseline fails too.
 """
@@ -20,12 +22,13 @@ THRESHOLD = 20.0
 
 
 def main():
-    out = os.path.join(os.environ["FAITHFUL_TEST_OUTPUT_DIR"], "example_image")
+    script, picture_name, baseline_name = sys.argv[1:4]
+    out = os.path.join(os.environ["FAITHFUL_TEST_OUTPUT_DIR"], "example_image_" + os.path.splitext(script)[0])
     os.makedirs(out, exist_ok=True)
-    example = os.path.join(os.environ["FAITHFUL_EXAMPLES_DIR"], "Python", "reconstruct_curves.py")
+    example = os.path.join(os.environ["FAITHFUL_EXAMPLES_DIR"], "Python", script)
     subprocess.run([sys.executable, example, "--output", out], check=True)
-    picture = os.path.join(out, "curves.png")
-    baseline = os.path.join(os.environ["FAITHFUL_BASELINE_DIR"], "reconstruct_curves.png")
+    picture = os.path.join(out, picture_name)
+    baseline = os.path.join(os.environ["FAITHFUL_BASELINE_DIR"], baseline_name)
     if os.environ.get("FAITHFUL_REGENERATE_BASELINES") == "1":
         shutil.copyfile(picture, baseline)
         print("Baseline %s regenerated: review it, commit it, rerun. This run fails on purpose." % baseline)

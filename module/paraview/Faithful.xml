@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- SPDX-License-Identifier: GPL-3.0-or-later -->
-<!-- Server-manager XML of FaithfulPlugin. Defaults and ranges repeat
-     Filters/vtkNoisyCurveReconstruction.h (member initialisers, vtkSetClampMacro). -->
+<!-- Server-manager XML of FaithfulPlugin. Defaults and ranges repeat the filters' headers
+     (member initialisers, vtkSetClampMacro). -->
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="NoisyCurveReconstruction"
@@ -218,6 +218,152 @@
         </Documentation>
       </OutputPort>
 
+      <Hints>
+        <ShowInMenu category="Faithful"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="LipschitzChewMesher"
+                 class="vtkLipschitzChewMesher"
+                 label="Lipschitz Chew Mesher">
+      <Documentation
+          short_help="Chew's furthest-point surface mesher on a closed triangle mesh (Boissonnat-Oudot)."
+          long_help="Remeshes a closed triangle mesh with Chew's algorithm: restricted Delaunay facets, refined until every surface Delaunay ball has radius at most Epsilon and every angle is at least 30 degrees.">
+        The restricted Delaunay triangulation of a sample of the surface (the facets
+        whose dual Voronoi edge meets it) is refined by inserting the center of the
+        surface Delaunay ball of a facet whose radius exceeds Epsilon or whose
+        radius-edge ratio exceeds Max Radius Edge Ratio, largest ball first. Epsilon 0
+        chooses it from the Lipschitz estimate (Theorem 3.3 (ii) from the normal deviation
+        between facets sharing a vertex, Theorem 7.1 for Epsilon). Output: a closed,
+        outward-oriented triangle mesh with point Normals and cell SurfaceBallRadius;
+        field data holds the certificate (LipschitzConstant, LipschitzAngle,
+        LipschitzRadius, NormalDeviation, Epsilon, PreconditionsHold, HausdorffBound,
+        MaxRadiusEdgeRatio, MinAngle, ClosedManifold, EulerCharacteristic, EpsilonChoice).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation short_help="Closed triangle mesh (polygons are triangulated).">
+          A closed surface mesh; polygons and strips are triangulated, vertices and lines
+          ignored. Open, non-manifold or self-intersecting meshes are meshed with a warning.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Epsilon" command="SetEpsilon"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation
+            short_help="Largest surface-Delaunay-ball radius, in input units; 0 = from the Lipschitz estimate.">
+          Chew's size bound. 0 (default) estimates the Lipschitz constant k = tan(theta)
+          and the Lipschitz radius lr_k of the surface and takes Epsilon just below
+          Theorem 7.1's bound cos^2(theta) / (7 sqrt(1 + cos^4(theta))) lr_k; when no theta
+          below 19.1 degrees works (creases of 90 degrees), a practical Epsilon is used
+          and the certificate (field data) says the theorem does not apply.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxRadiusEdgeRatio" command="SetMaxRadiusEdgeRatio"
+                            number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation short_help="Largest radius-edge ratio of a triangle; 1 = every angle at least 30 degrees.">
+          Chew's shape bound: a restricted triangle whose circumradius over shortest
+          edge exceeds it is refined. 1 (default) gives angles of at least 30 degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="MaxNumberOfPoints" command="SetMaxNumberOfPoints"
+                            number_of_elements="1" default_values="1000000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="4"/>
+        <Documentation short_help="Refinement stops at this many points and says so.">
+          A bound on the refinement: when reached, the mesh built so far is the output
+          and a warning says so (field data PointCapReached = 1).
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="RelativeSampleSpacing" command="SetRelativeSampleSpacing"
+                            number_of_elements="1" default_values="0.0078125" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0001" max="0.25"/>
+        <Documentation short_help="Spacing of the surface sample behind the Lipschitz estimate, relative to the bounding-box diagonal.">
+          The surface is sampled at this spacing (relative to the bounding-box diagonal;
+          default 1/128) to estimate its Lipschitz radius and to seed the refinement.
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Faithful"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+  <ProxyGroup name="sources">
+    <SourceProxy name="LipschitzChewImplicitMesher"
+                 class="vtkLipschitzChewMesher"
+                 label="Lipschitz Chew Implicit Mesher">
+      <Documentation
+          short_help="Chew's furthest-point mesher on the zero set of an implicit function (Boissonnat-Oudot)."
+          long_help="Meshes the zero set of an implicit function inside Bounds with Chew's algorithm, Epsilon from the Lipschitz estimate.">
+        Meshes the surface where the implicit function is zero (negative inside) within
+        Bounds: restricted Delaunay facets refined until every surface Delaunay ball has
+        radius at most Epsilon and every angle is at least 30 degrees. A sphere or a box
+        gives a closed surface; a plane or a cylinder is cut by the bounds and the
+        result is open (a warning says so). Epsilon 0 chooses it from a sampled estimate
+        of the Lipschitz radius (Theorem 7.1). Output and certificate as for Lipschitz
+        Chew Mesher.
+      </Documentation>
+      <ProxyProperty name="ImplicitFunction" command="SetImplicitFunction" label="Surface">
+        <ProxyGroupDomain name="groups">
+          <Group name="implicit_functions"/>
+        </ProxyGroupDomain>
+        <ProxyListDomain name="proxy_list">
+          <Proxy group="implicit_functions" name="Sphere"/>
+          <Proxy group="implicit_functions" name="Box"/>
+          <Proxy group="implicit_functions" name="Cylinder"/>
+          <Proxy group="implicit_functions" name="Plane"/>
+        </ProxyListDomain>
+        <Documentation short_help="The implicit function whose zero set is meshed.">
+          The surface is the zero set of this function, negative inside.
+        </Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty name="Bounds" command="SetBounds"
+                            number_of_elements="6" default_values="-1 1 -1 1 -1 1">
+        <Documentation short_help="Region (xmin, xmax, ymin, ymax, zmin, zmax) that holds the surface.">
+          The mesher samples and clips to this box; a surface that leaves it is cut.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Epsilon" command="SetEpsilon"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation
+            short_help="Largest surface-Delaunay-ball radius, in input units; 0 = from the Lipschitz estimate.">
+          Chew's size bound. 0 (default) estimates the Lipschitz constant k = tan(theta)
+          and the Lipschitz radius lr_k of the surface and takes Epsilon just below
+          Theorem 7.1's bound cos^2(theta) / (7 sqrt(1 + cos^4(theta))) lr_k; when no theta
+          below 19.1 degrees works (creases of 90 degrees), a practical Epsilon is used
+          and the certificate (field data) says the theorem does not apply.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaxRadiusEdgeRatio" command="SetMaxRadiusEdgeRatio"
+                            number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation short_help="Largest radius-edge ratio of a triangle; 1 = every angle at least 30 degrees.">
+          Chew's shape bound: a restricted triangle whose circumradius over shortest
+          edge exceeds it is refined. 1 (default) gives angles of at least 30 degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IdTypeVectorProperty name="MaxNumberOfPoints" command="SetMaxNumberOfPoints"
+                            number_of_elements="1" default_values="1000000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="4"/>
+        <Documentation short_help="Refinement stops at this many points and says so.">
+          A bound on the refinement: when reached, the mesh built so far is the output
+          and a warning says so (field data PointCapReached = 1).
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="RelativeSampleSpacing" command="SetRelativeSampleSpacing"
+                            number_of_elements="1" default_values="0.0078125" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.0001" max="0.25"/>
+        <Documentation short_help="Spacing of the surface sample behind the Lipschitz estimate, relative to the bounding-box diagonal.">
+          The surface is sampled at this spacing (relative to the bounding-box diagonal;
+          default 1/128) to estimate its Lipschitz radius and to seed the refinement.
+        </Documentation>
+      </DoubleVectorProperty>
       <Hints>
         <ShowInMenu category="Faithful"/>
       </Hints>
