@@ -4,6 +4,7 @@
 #include "Common/KdTree.h"
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -41,7 +42,134 @@ double MinimumLipschitzConstant(double deviation)
                            : std::numeric_limits<double>::infinity();
 }
 
-double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double spacing)
+namespace
+{
+/// The sample split by normal direction (a cube map of 6 x 4 x 4 cells), each part with its
+/// k-d tree and the cone that holds its normals. A query for "the nearest sample whose
+/// normal deviates by more than θ" then skips every part whose cone lies within θ of the
+/// query normal: for large θ (facing sheets) only the few parts around -n are searched,
+/// instead of every sample within the current radius. For small θ nearly every part
+/// deviates, and one search in the whole sample is cheaper (the radius is small then).
+class NormalBuckets
+{
+public:
+  explicit NormalBuckets(const SurfaceSample& sample)
+    : Sample(sample)
+    , All(sample.Points)
+  {
+    constexpr int grid = 4;
+    std::vector<std::vector<std::uint32_t>> members(6 * grid * grid);
+    for (std::uint32_t i = 0; i < sample.Points.size(); ++i)
+    {
+      const Vec3& n = sample.Normals[i];
+      if (n.squaredNorm() == 0.0)
+      {
+        continue;
+      }
+      int axis = 0;
+      n.cwiseAbs().maxCoeff(&axis);
+      const double major = std::abs(n[axis]);
+      auto cell = [&](double coordinate) {
+        return std::clamp(static_cast<int>((coordinate / major + 1.0) * 0.5 * grid), 0, grid - 1);
+      };
+      const int face = 2 * axis + (n[axis] < 0.0 ? 1 : 0);
+      members[(face * grid + cell(n[(axis + 1) % 3])) * grid + cell(n[(axis + 2) % 3])].push_back(i);
+    }
+    this->Parts.reserve(members.size());
+    for (auto& ids : members)
+    {
+      if (ids.empty())
+      {
+        continue;
+      }
+      Part& part = this->Parts.emplace_back();
+      part.Ids = std::move(ids);
+      Vec3 sum = Vec3::Zero();
+      for (std::uint32_t i : part.Ids)
+      {
+        part.Points.push_back(sample.Points[i]);
+        sum += sample.Normals[i];
+      }
+      part.Axis = sum.norm() > 0.0 ? Vec3(sum.normalized()) : sample.Normals[part.Ids.front()];
+      for (std::uint32_t i : part.Ids)
+      {
+        part.Spread = std::max(part.Spread, std::acos(std::clamp(part.Axis.dot(sample.Normals[i]), -1.0, 1.0)));
+      }
+    }
+    for (Part& part : this->Parts)
+    {
+      part.Tree = std::make_unique<KdTree<3>>(part.Points);
+    }
+  }
+
+  /// Lowers best to the distance from sample i to the nearest sample whose normal deviates
+  /// from its own by more than theta, if that is nearer.
+  /// cos(θ - spread) per part: a part whose axis is nearer than that to the query normal
+  /// has every normal within θ (no acos per query).
+  std::vector<double> SkipThresholds(double theta) const
+  {
+    std::vector<double> thresholds;
+    for (const Part& part : this->Parts)
+    {
+      thresholds.push_back(theta >= part.Spread ? std::cos(theta - part.Spread) : 2.0);
+    }
+    return thresholds;
+  }
+
+  void Query(std::uint32_t i, double theta, double cosTheta, const std::vector<double>& skip,
+    double& best, std::vector<std::uint32_t>& ids) const
+  {
+    const Vec3& p = this->Sample.Points[i];
+    const Vec3& normal = this->Sample.Normals[i];
+    if (normal.squaredNorm() == 0.0)
+    {
+      return;
+    }
+    if (theta < 0.5 * 3.14159265358979323846)
+    {
+      this->All.WithinRadius(p, best, ids);
+      for (std::uint32_t j : ids)
+      {
+        if (normal.dot(this->Sample.Normals[j]) < cosTheta && this->Sample.Normals[j].squaredNorm() > 0.0)
+        {
+          best = std::min(best, (p - this->Sample.Points[j]).norm());
+        }
+      }
+      return;
+    }
+    for (std::size_t k = 0; k < this->Parts.size(); ++k)
+    {
+      const Part& part = this->Parts[k];
+      if (normal.dot(part.Axis) >= skip[k])
+      {
+        continue; // every normal of this part is within theta
+      }
+      part.Tree->WithinRadius(p, best, ids);
+      for (std::uint32_t k : ids)
+      {
+        if (normal.dot(this->Sample.Normals[part.Ids[k]]) < cosTheta)
+        {
+          best = std::min(best, (p - part.Points[k]).norm());
+        }
+      }
+    }
+  }
+
+private:
+  struct Part
+  {
+    std::vector<std::uint32_t> Ids;
+    PointList<3> Points;
+    Vec3 Axis = Vec3::UnitZ();
+    double Spread = 0.0;
+    std::unique_ptr<KdTree<3>> Tree;
+  };
+  const SurfaceSample& Sample;
+  KdTree<3> All;
+  std::vector<Part> Parts;
+};
+
+double LipschitzRadius(const NormalBuckets& buckets, const SurfaceSample& sample, double theta, double spacing)
 {
   const std::size_t n = sample.Points.size();
   if (n < 2)
@@ -53,7 +181,6 @@ double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double
   {
     box.Add(p);
   }
-  const KdTree<3> tree(sample.Points);
   const double cosTheta = std::cos(theta);
   // A random order makes the running minimum fall fast, so later searches are small.
   std::vector<std::uint32_t> order(n);
@@ -61,32 +188,17 @@ double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double
   std::shuffle(order.begin(), order.end(), std::mt19937(12345));
   double best = box.Diagonal();
   std::vector<std::uint32_t> ids;
-  auto query = [&](std::uint32_t i) {
-    const Vec3& normal = sample.Normals[i];
-    if (normal.squaredNorm() == 0.0)
-    {
-      return;
-    }
-    tree.WithinRadius(sample.Points[i], best, ids);
-    for (std::uint32_t j : ids)
-    {
-      const Vec3& other = sample.Normals[j];
-      if (other.squaredNorm() > 0.0 && normal.dot(other) < cosTheta)
-      {
-        best = std::min(best, (sample.Points[i] - sample.Points[j]).norm());
-      }
-    }
-  };
+  const std::vector<double> skip = buckets.SkipThresholds(theta);
   // From growing subsets of the points: r(p) changes by at most |p - q| from q to p (lr is
   // 1-Lipschitz, Lemma 3.2), so a subset's minimum less its covering radius bounds the
   // minimum from below. Once that minimum is large against the covering radius it is good
-  // enough, which spares most of the (large) searches on big, smooth parts.
+  // enough, which spares most of the searches on big, smooth parts.
   std::size_t done = 0;
   for (std::size_t subset = std::min<std::size_t>(n, 2000);; subset = std::min(n, 4 * subset))
   {
     for (; done < subset; ++done)
     {
-      query(order[done]);
+      buckets.Query(order[done], theta, cosTheta, skip, best, ids);
     }
     const double covering = spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(subset));
     if (subset == n)
@@ -99,6 +211,13 @@ double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double
     }
   }
   return best;
+}
+} // namespace
+
+double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double spacing)
+{
+  const NormalBuckets buckets(sample);
+  return LipschitzRadius(buckets, sample, theta, spacing);
 }
 
 LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampleSpacing,
@@ -114,21 +233,22 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
     thetaMin = std::atan(MinimumLipschitzConstant(normalDeviation));
   }
   std::vector<double> candidates;
-  for (double degrees : { 5.0, 10.0, 15.0, 19.0 })
+  // lr_k grows with θ while the theorem's factor falls by only 6% from 0° to 19.1°, so the
+  // largest admissible θ gives the largest ε (up to those 6%, when lr is set by facing
+  // sheets rather than curvature); smaller θ are not worth their searches.
+  if (19.0 * Degree > thetaMin)
   {
-    if (degrees * Degree > thetaMin)
-    {
-      candidates.push_back(degrees * Degree);
-    }
+    candidates.push_back(19.0 * Degree);
   }
   if (thetaMin > 0.0 && thetaMin < thetaMax)
   {
     candidates.push_back(std::min(thetaMin * 1.0001, 0.5 * (thetaMin + thetaMax)));
   }
   std::ostringstream explanation;
+  const NormalBuckets buckets(sample);
   for (double theta : candidates)
   {
-    const double radius = EstimateLipschitzRadius(sample, theta, sampleSpacing);
+    const double radius = LipschitzRadius(buckets, sample, theta, sampleSpacing);
     if (radius < 3.0 * sampleSpacing)
     {
       continue; // a crease or a feature below the sample's resolution
@@ -154,7 +274,7 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
   {
     const double practicalTheta = 150.0 * Degree;
     certificate.Theta = practicalTheta;
-    certificate.LipschitzRadius = EstimateLipschitzRadius(sample, practicalTheta, sampleSpacing);
+    certificate.LipschitzRadius = LipschitzRadius(buckets, sample, practicalTheta, sampleSpacing);
     certificate.Epsilon = ChewTheoremEpsilonFactor(thetaMax) *
       std::max(certificate.LipschitzRadius, 3.0 * sampleSpacing);
     explanation << "Theorem 7.1 does not apply: no theta below "

@@ -54,7 +54,7 @@ struct LipschitzCertificate
 };
 
 /// Estimates k and lr_k(S) and chooses ε: the largest ε Theorem 7.1 admits over
-/// θ ∈ {5°, 10°, 15°, 19°} (and, for polyhedra, θ ≥ arctan of the minimum k), counting an
+/// θ = 19° (and, for polyhedra, θ just above arctan of the minimum k), counting an
 /// lr below three sample spacings as unresolved (a crease). When no θ qualifies, the
 /// practical choice: lr measured with θ = 150° times the theorem's factor at 19.1°. That lr
 /// ignores creases (the paper reports normal deviations up to π/2 working in practice, §7)

@@ -498,6 +498,19 @@ private:
       const double denominator = 2.0 * normal.dot(anchor - sv);
       const double numeratorScale = std::abs(squaredRadius0) + squaredDistance + std::abs(Kind::Weight(apex));
       const double denominatorScale = 2.0 * std::sqrt(squaredDistance);
+      // Generous floating-point error bounds of the two terms.
+      const double numeratorError = 1e-12 * numeratorScale;
+      const double denominatorError = 1e-12 * denominatorScale;
+      auto exactSign = [&]() {
+        const auto orientation = traits.orientation_3_object()(
+          Kind::Bare(s0), Kind::Bare(s1), Kind::Bare(s2), Kind::Bare(apex));
+        return Kind::SphereSide(this->Tr, s0, s1, s2, apex) * (orientation == CGAL::POSITIVE ? -1 : 1);
+      };
+      if (std::abs(numerator) > numeratorError &&
+        (std::abs(numerator) - numeratorError) / (std::abs(denominator) + denominatorError) > reach)
+      {
+        return 2.0 * reach * exactSign(); // far beyond the region: only the side matters
+      }
       double t;
       if (std::abs(numerator) > 1e-8 * numeratorScale && std::abs(denominator) > 1e-8 * denominatorScale)
       {
@@ -511,10 +524,7 @@ private:
       {
         return t;
       }
-      const auto orientation = traits.orientation_3_object()(
-        Kind::Bare(s0), Kind::Bare(s1), Kind::Bare(s2), Kind::Bare(apex));
-      const int sign = Kind::SphereSide(this->Tr, s0, s1, s2, apex) * (orientation == CGAL::POSITIVE ? -1 : 1);
-      return 2.0 * reach * sign;
+      return 2.0 * reach * exactSign();
     };
     double ta, tb;
     if (!this->Tr.is_infinite(c) && !this->Tr.is_infinite(n))
