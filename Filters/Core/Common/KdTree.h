@@ -61,6 +61,15 @@ public:
     }
   }
 
+  /// nanoflann's result-set protocol: results.addPoint(squaredDistance, id) for every point
+  /// within sqrt(results.worstDist()), which the result set may lower as it goes (a
+  /// shrinking search, with nothing stored).
+  template <class ResultSet>
+  void Search(const Vec<D>& q, ResultSet& results) const
+  {
+    this->Index.findNeighbors(results, q.data(), nanoflann::SearchParams(32, 0.f, false));
+  }
+
   std::size_t Size() const { return this->Cloud.Points->size(); }
 
 private:

@@ -88,6 +88,7 @@ public:
       for (std::uint32_t i : part.Ids)
       {
         part.Points.push_back(sample.Points[i]);
+        part.Normals.push_back(sample.Normals[i]);
         sum += sample.Normals[i];
       }
       part.Axis = sum.norm() > 0.0 ? Vec3(sum.normalized()) : sample.Normals[part.Ids.front()];
@@ -117,7 +118,7 @@ public:
   }
 
   void Query(std::uint32_t i, double theta, double cosTheta, const std::vector<double>& skip,
-    double& best, std::vector<std::uint32_t>& ids) const
+    double& best) const
   {
     const Vec3& p = this->Sample.Points[i];
     const Vec3& normal = this->Sample.Normals[i];
@@ -127,14 +128,9 @@ public:
     }
     if (theta < 0.5 * 3.14159265358979323846)
     {
-      this->All.WithinRadius(p, best, ids);
-      for (std::uint32_t j : ids)
-      {
-        if (normal.dot(this->Sample.Normals[j]) < cosTheta && this->Sample.Normals[j].squaredNorm() > 0.0)
-        {
-          best = std::min(best, (p - this->Sample.Points[j]).norm());
-        }
-      }
+      NearestDeviating results{ this->Sample.Normals, normal, cosTheta, best * best };
+      this->All.Search(p, results);
+      best = std::sqrt(results.Squared);
       return;
     }
     for (std::size_t k = 0; k < this->Parts.size(); ++k)
@@ -144,22 +140,39 @@ public:
       {
         continue; // every normal of this part is within theta
       }
-      part.Tree->WithinRadius(p, best, ids);
-      for (std::uint32_t k : ids)
-      {
-        if (normal.dot(this->Sample.Normals[part.Ids[k]]) < cosTheta)
-        {
-          best = std::min(best, (p - part.Points[k]).norm());
-        }
-      }
+      NearestDeviating results{ part.Normals, normal, cosTheta, best * best };
+      part.Tree->Search(p, results);
+      best = std::sqrt(results.Squared);
     }
   }
 
 private:
+  /// A shrinking search for the nearest sample whose normal deviates by more than θ.
+  struct NearestDeviating
+  {
+    const PointList<3>& Normals;
+    const Vec3& Normal;
+    double CosTheta;
+    double Squared;
+    void init() {}
+    bool full() const { return true; }
+    double worstDist() const { return this->Squared; }
+    bool addPoint(double squaredDistance, std::uint32_t id)
+    {
+      const Vec3& other = this->Normals[id];
+      if (squaredDistance < this->Squared && this->Normal.dot(other) < this->CosTheta && other.squaredNorm() > 0.0)
+      {
+        this->Squared = squaredDistance;
+      }
+      return true;
+    }
+  };
+
   struct Part
   {
     std::vector<std::uint32_t> Ids;
     PointList<3> Points;
+    PointList<3> Normals;
     Vec3 Axis = Vec3::UnitZ();
     double Spread = 0.0;
     std::unique_ptr<KdTree<3>> Tree;
@@ -187,7 +200,6 @@ double LipschitzRadius(const NormalBuckets& buckets, const SurfaceSample& sample
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), std::mt19937(12345));
   double best = box.Diagonal();
-  std::vector<std::uint32_t> ids;
   const std::vector<double> skip = buckets.SkipThresholds(theta);
   // From growing subsets of the points: r(p) changes by at most |p - q| from q to p (lr is
   // 1-Lipschitz, Lemma 3.2), so a subset's minimum less its covering radius bounds the
@@ -198,7 +210,7 @@ double LipschitzRadius(const NormalBuckets& buckets, const SurfaceSample& sample
   {
     for (; done < subset; ++done)
     {
-      buckets.Query(order[done], theta, cosTheta, skip, best, ids);
+      buckets.Query(order[done], theta, cosTheta, skip, best);
     }
     const double covering = spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(subset));
     if (subset == n)
