@@ -13,7 +13,7 @@ with tempfile.TemporaryDirectory() as prefix:
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "LD_LIBRARY_PATH")}
     package = os.path.join(prefix, "lib", "python3", "dist-packages")
     env["PYTHONPATH"] = package
-    code = ("import faithful, sys; f = faithful.vtkNoisyCurveReconstruction(); "
+    code = ("import faithful, sys; f = faithful.vtkNoisyCurveReconstruction(); m = faithful.vtkLipschitzChewMesher(); "
             "assert faithful.__file__.startswith(%r), faithful.__file__; print('installed faithful OK')" % package)
     result = subprocess.run([sys.executable, "-c", code], env=env)
     config = os.path.join(prefix, "lib", "cmake", "faithful", "FaithfulConfig.cmake")

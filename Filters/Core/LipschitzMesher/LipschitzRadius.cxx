@@ -55,7 +55,6 @@ class NormalBuckets
 public:
   explicit NormalBuckets(const SurfaceSample& sample)
     : Sample(sample)
-    , All(sample.Points)
   {
     constexpr int grid = 4;
     std::vector<std::vector<std::uint32_t>> members(6 * grid * grid);
@@ -97,9 +96,25 @@ public:
         part.Spread = std::max(part.Spread, std::acos(std::clamp(part.Axis.dot(sample.Normals[i]), -1.0, 1.0)));
       }
     }
+  }
+
+  /// The k-d trees that queries with this θ use, built once on first need.
+  void Prepare(double theta)
+  {
+    if (theta < RightAngle)
+    {
+      if (!this->All)
+      {
+        this->All = std::make_unique<KdTree<3>>(this->Sample.Points);
+      }
+      return;
+    }
     for (Part& part : this->Parts)
     {
-      part.Tree = std::make_unique<KdTree<3>>(part.Points);
+      if (!part.Tree)
+      {
+        part.Tree = std::make_unique<KdTree<3>>(part.Points);
+      }
     }
   }
 
@@ -126,10 +141,10 @@ public:
     {
       return;
     }
-    if (theta < 0.5 * 3.14159265358979323846)
+    if (theta < RightAngle)
     {
       NearestDeviating results{ this->Sample.Normals, normal, cosTheta, best * best };
-      this->All.Search(p, results);
+      this->All->Search(p, results);
       best = std::sqrt(results.Squared);
       return;
     }
@@ -177,13 +192,15 @@ private:
     double Spread = 0.0;
     std::unique_ptr<KdTree<3>> Tree;
   };
+  static constexpr double RightAngle = 0.5 * 3.14159265358979323846;
   const SurfaceSample& Sample;
-  KdTree<3> All;
+  std::unique_ptr<KdTree<3>> All;
   std::vector<Part> Parts;
 };
 
-double LipschitzRadius(const NormalBuckets& buckets, const SurfaceSample& sample, double theta, double spacing)
+double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, double theta, double spacing)
 {
+  buckets.Prepare(theta);
   const std::size_t n = sample.Points.size();
   if (n < 2)
   {
@@ -228,7 +245,7 @@ double LipschitzRadius(const NormalBuckets& buckets, const SurfaceSample& sample
 
 double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double spacing)
 {
-  const NormalBuckets buckets(sample);
+  NormalBuckets buckets(sample);
   return LipschitzRadius(buckets, sample, theta, spacing);
 }
 
@@ -257,7 +274,7 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
     candidates.push_back(std::min(thetaMin * 1.0001, 0.5 * (thetaMin + thetaMax)));
   }
   std::ostringstream explanation;
-  const NormalBuckets buckets(sample);
+  NormalBuckets buckets(sample);
   for (double theta : candidates)
   {
     const double radius = LipschitzRadius(buckets, sample, theta, sampleSpacing);
