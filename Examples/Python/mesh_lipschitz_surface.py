@@ -43,10 +43,8 @@ def shape():
 
 
 def render(mesh, path, size=(900, 700)):
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderer,
-                                             vtkRenderWindow, vtkWindowToImageFilter)
+    from picture import write_png
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
     renderer = vtkRenderer()
     renderer.SetBackground(1.0, 1.0, 1.0)
     mapper = vtkPolyDataMapper()
@@ -65,19 +63,7 @@ def render(mesh, path, size=(900, 700)):
     camera.SetFocalPoint(0.05, 0.05, 0.05)
     camera.SetViewUp(0.0, 0.0, 1.0)
     renderer.ResetCamera()
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(*size)
-    window.AddRenderer(renderer)
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    png = vtkPNGWriter()
-    png.SetFileName(path)
-    png.SetInputConnection(grab.GetOutputPort())
-    png.Write()
+    write_png(renderer, path, size, reset_camera=False)
 
 
 def main():

@@ -68,12 +68,8 @@ def write(data, path):
 
 
 def render(sample, filter, path, size=(900, 700)):
-    # Imported here so that the reconstruction itself needs no rendering modules.
-    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
-    from vtkmodules.vtkIOImage import vtkPNGWriter
-    from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper,
-                                             vtkRenderer, vtkRenderWindow,
-                                             vtkWindowToImageFilter)
+    from picture import write_png
+    from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderer
 
     renderer = vtkRenderer()
     renderer.SetBackground(1.0, 1.0, 1.0)
@@ -94,20 +90,7 @@ def render(sample, filter, path, size=(900, 700)):
     add(sample, (0.65, 0.65, 0.65), point_size=1.5)
     add(filter.GetOutput(2), (0.1, 0.35, 0.85), line_width=1.5)
     add(filter.GetOutput(0), (0.85, 0.1, 0.1), point_size=6.0, line_width=3.0)
-    window = vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetSize(*size)
-    window.AddRenderer(renderer)
-    renderer.ResetCamera()
-    window.Render()
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    grab.Update()
-    png = vtkPNGWriter()
-    png.SetFileName(path)
-    png.SetInputConnection(grab.GetOutputPort())
-    png.Write()
+    write_png(renderer, path, size)
 
 
 def main():

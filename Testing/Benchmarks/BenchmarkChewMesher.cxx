@@ -49,6 +49,8 @@
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
+#include "ForkedRun.h"
+
 #include <CGAL/Complex_2_in_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Implicit_surface_3.h>
@@ -100,12 +102,6 @@ constexpr double DenseSampleDivisions = 300.0;
 constexpr std::size_t RefinedCandidates = 32;
 constexpr std::size_t SelfIntersectionLimit = 1000;
 
-double PeakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0; // kilobytes on Linux
-}
 
 /// One printed row; plain data, so that it can cross the pipe from the child as bytes.
 struct Row
@@ -142,85 +138,45 @@ struct Report
   char Error[160] = "";
 };
 
-void Copy(char* target, std::size_t size, const std::string& text)
+
+/// CGAL facets (cell, index) as a triangle mesh, points numbered as first met (a regular
+/// triangulation's weighted points give their bare coordinates the same way).
+template <class FacetIterator>
+TriangleMesh FacetsToMesh(FacetIterator begin, FacetIterator end)
 {
-  std::snprintf(target, size, "%s", text.c_str());
+  using VertexHandle = decltype(begin->first->vertex(0));
+  TriangleMesh output;
+  std::map<VertexHandle, std::uint32_t> index;
+  auto id = [&](VertexHandle v) {
+    const auto [it, added] = index.emplace(v, static_cast<std::uint32_t>(output.Points.size()));
+    if (added)
+    {
+      const auto& p = v->point();
+      output.Points.emplace_back(p.x(), p.y(), p.z());
+    }
+    return it->second;
+  };
+  for (; begin != end; ++begin)
+  {
+    const auto cell = begin->first;
+    const int i = begin->second;
+    output.Triangles.push_back({ id(cell->vertex((i + 1) & 3)), id(cell->vertex((i + 2) & 3)),
+      id(cell->vertex((i + 3) & 3)) });
+  }
+  return output;
 }
 
-/// Runs `work` in a forked child and returns its report through a pipe.
+void StartRow(Row& row, const char* method, double seconds, double before, double peak)
+{
+  faithful::testing::CopyText(row.Method, sizeof(row.Method), method);
+  row.Seconds = seconds;
+  row.PeakMB = peak;
+  row.GrowthMB = peak - before;
+}
+
 Report RunInChild(const std::function<Report()>& work)
 {
-  Report report;
-  int channel[2];
-  if (pipe(channel) != 0)
-  {
-    Copy(report.Error, sizeof(report.Error), "pipe failed");
-    return report;
-  }
-  std::fflush(stdout); // a child must not repeat buffered output
-  const pid_t child = fork();
-  if (child == 0)
-  {
-    close(channel[0]);
-    Report result;
-    try
-    {
-      result = work();
-    }
-    catch (const std::exception& e)
-    {
-      Copy(result.Error, sizeof(result.Error), e.what());
-    }
-    catch (const faithful::InputError& e)
-    {
-      Copy(result.Error, sizeof(result.Error), e.Message);
-    }
-    catch (...)
-    {
-      Copy(result.Error, sizeof(result.Error), "unknown exception");
-    }
-    const char* bytes = reinterpret_cast<const char*>(&result);
-    std::size_t written = 0;
-    while (written < sizeof(result))
-    {
-      const ssize_t w = write(channel[1], bytes + written, sizeof(result) - written);
-      if (w <= 0)
-      {
-        break;
-      }
-      written += static_cast<std::size_t>(w);
-    }
-    _exit(0);
-  }
-  close(channel[1]);
-  if (child < 0)
-  {
-    close(channel[0]);
-    Copy(report.Error, sizeof(report.Error), "fork failed");
-    return report;
-  }
-  char* bytes = reinterpret_cast<char*>(&report);
-  std::size_t got = 0;
-  while (got < sizeof(report))
-  {
-    const ssize_t r = read(channel[0], bytes + got, sizeof(report) - got);
-    if (r <= 0)
-    {
-      break;
-    }
-    got += static_cast<std::size_t>(r);
-  }
-  close(channel[0]);
-  int status = 0;
-  waitpid(child, &status, 0);
-  if (got != sizeof(report))
-  {
-    report = Report{};
-    Copy(report.Error, sizeof(report.Error),
-      WIFSIGNALED(status) ? "child killed by signal " + std::to_string(WTERMSIG(status))
-                          : std::string("child returned no report"));
-  }
-  return report;
+  return faithful::testing::RunInChild<Report>(work);
 }
 
 /// OFF: "OFF" (optionally followed by the counts), counts, points, faces (polygons are fanned).
@@ -480,16 +436,16 @@ Report RunFaithful(const Case& c)
   Report report;
   faithful::ChewParameters parameters;
   parameters.Epsilon = c.Epsilon;
-  const double before = PeakMegabytes();
+  const double before = faithful::testing::PeakMegabytes();
   const auto start = std::chrono::steady_clock::now();
   const faithful::ChewResult result = c.Implicit
     ? faithful::MeshImplicitSurface(c.Shape.Function, {}, c.Bounds, parameters, {})
     : faithful::MeshTriangleSurface(c.Input, parameters, {});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double peak = PeakMegabytes();
+  const double peak = faithful::testing::PeakMegabytes();
 
   Row& row = report.Result;
-  Copy(row.Method, sizeof(row.Method), "faithful");
+  faithful::testing::CopyText(row.Method, sizeof(row.Method), "faithful");
   row.Seconds = seconds;
   row.PeakMB = peak;
   row.GrowthMB = peak - before;
@@ -521,13 +477,13 @@ Report RunFaithful(const Case& c)
   {
     warnings += (warnings.empty() ? "" : "; ") + w;
   }
-  Copy(row.Warning, sizeof(row.Warning), warnings);
+  faithful::testing::CopyText(row.Warning, sizeof(row.Warning), warnings);
   const faithful::LipschitzCertificate& cert = result.Certificate;
   char note[112];
   std::snprintf(note, sizeof(note), "setup %.3fs; thm7.1 %s (its eps bound %.3g eps); %zu unrefinable; %zu warnings",
     row.SetupSeconds, cert.PreconditionsHold ? "holds" : "not met", cert.TheoremEpsilonBound / c.Epsilon,
     result.UnrefinableFacets, result.Warnings.size());
-  Copy(row.Note, sizeof(row.Note), note);
+  faithful::testing::CopyText(row.Note, sizeof(row.Note), note);
   report.Ok = true;
   return report;
 }
@@ -565,7 +521,7 @@ Report RunCgalImplicit(const Case& c)
         }
     if (!(deepest < 0.0))
     {
-      Copy(report.Error, sizeof(report.Error), "no interior point found for the bounding sphere");
+      faithful::testing::CopyText(report.Error, sizeof(report.Error), "no interior point found for the bounding sphere");
       return report;
     }
   }
@@ -579,7 +535,7 @@ Report RunCgalImplicit(const Case& c)
   squaredRadius *= 1.05;
 
   CGAL::get_default_random() = CGAL::Random(c.Seed); // its initial points are random
-  const double before = PeakMegabytes();
+  const double before = faithful::testing::PeakMegabytes();
   const auto start = std::chrono::steady_clock::now();
   Tr tr;
   C2t3 c2t3(tr);
@@ -590,36 +546,16 @@ Report RunCgalImplicit(const Case& c)
     CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag());
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double peak = PeakMegabytes();
+  const double peak = faithful::testing::PeakMegabytes();
 
-  TriangleMesh output;
-  std::map<Tr::Vertex_handle, std::uint32_t> index;
-  auto id = [&](Tr::Vertex_handle v) {
-    const auto [it, added] = index.emplace(v, static_cast<std::uint32_t>(output.Points.size()));
-    if (added)
-    {
-      output.Points.emplace_back(v->point().x(), v->point().y(), v->point().z());
-    }
-    return it->second;
-  };
-  for (auto facet = c2t3.facets_begin(); facet != c2t3.facets_end(); ++facet)
-  {
-    const Tr::Cell_handle cell = facet->first;
-    const int i = facet->second;
-    output.Triangles.push_back({ id(cell->vertex((i + 1) & 3)), id(cell->vertex((i + 2) & 3)),
-      id(cell->vertex((i + 3) & 3)) });
-  }
-
+  const TriangleMesh output = FacetsToMesh(c2t3.facets_begin(), c2t3.facets_end());
   Row& row = report.Result;
-  Copy(row.Method, sizeof(row.Method), "cgal-smesh");
-  row.Seconds = seconds;
-  row.PeakMB = peak;
-  row.GrowthMB = peak - before;
+  StartRow(row, "cgal-smesh", seconds, before, peak);
   Evaluate(c, output, row);
   char note[112];
   std::snprintf(note, sizeof(note), "Manifold_tag; sphere center (%.3g,%.3g,%.3g) r %.3g", center.x(),
     center.y(), center.z(), std::sqrt(squaredRadius));
-  Copy(row.Note, sizeof(row.Note), note);
+  faithful::testing::CopyText(row.Note, sizeof(row.Note), note);
   report.Ok = true;
   return report;
 }
@@ -637,7 +573,7 @@ Report RunCgalMesh3(const Case& c, bool manifold)
   Report report;
 
   CGAL::get_default_random() = CGAL::Random(c.Seed); // the domain's and the mesher's
-  const double before = PeakMegabytes();
+  const double before = faithful::testing::PeakMegabytes();
   const auto start = std::chrono::steady_clock::now();
   const C3t3 c3t3 = [&] {
     SurfaceMesh surface;
@@ -663,38 +599,18 @@ Report RunCgalMesh3(const Case& c, bool manifold)
       : CGAL::make_mesh_3<C3t3>(domain, criteria, params::no_perturb(), params::no_exude());
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double peak = PeakMegabytes();
+  const double peak = faithful::testing::PeakMegabytes();
 
   TriangleMesh output;
-  std::map<Tr::Vertex_handle, std::uint32_t> index;
-  auto id = [&](Tr::Vertex_handle v) {
-    const auto [it, added] = index.emplace(v, static_cast<std::uint32_t>(output.Points.size()));
-    if (added)
-    {
-      const auto& p = v->point(); // a weighted point: the triangulation is regular
-      output.Points.emplace_back(p.x(), p.y(), p.z());
-    }
-    return it->second;
-  };
-  for (auto facet = c3t3.facets_in_complex_begin(); facet != c3t3.facets_in_complex_end(); ++facet)
-  {
-    const Tr::Cell_handle cell = facet->first;
-    const int i = facet->second;
-    output.Triangles.push_back({ id(cell->vertex((i + 1) & 3)), id(cell->vertex((i + 2) & 3)),
-      id(cell->vertex((i + 3) & 3)) });
-  }
-
+  output = FacetsToMesh(c3t3.facets_in_complex_begin(), c3t3.facets_in_complex_end());
   Row& row = report.Result;
-  Copy(row.Method, sizeof(row.Method), "cgal-mesh3");
-  row.Seconds = seconds;
-  row.PeakMB = peak;
-  row.GrowthMB = peak - before;
+  StartRow(row, "cgal-mesh3", seconds, before, peak);
   Evaluate(c, output, row);
   char note[112];
   std::snprintf(note, sizeof(note), "no features%s; %zu tets in complex, %zu tr vertices",
     manifold ? ", manifold()" : "", static_cast<std::size_t>(c3t3.number_of_cells_in_complex()),
     static_cast<std::size_t>(c3t3.triangulation().number_of_vertices()));
-  Copy(row.Note, sizeof(row.Note), note);
+  faithful::testing::CopyText(row.Note, sizeof(row.Note), note);
   report.Ok = true;
   return report;
 }

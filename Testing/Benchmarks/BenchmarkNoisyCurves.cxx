@@ -15,6 +15,8 @@
 #include "CurveReconstruction/NoisyCurveReconstruction.h"
 #include "NoisyCurveSamples.h"
 
+#include "ForkedRun.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Optimal_transportation_reconstruction_2.h>
 #include <CGAL/version.h>
@@ -47,12 +49,6 @@ using PointList2 = faithful::PointList<2>;
 /// of by the quadratic scan of MatchesOneToOne.
 constexpr std::size_t QuadraticSimplicityLimit = 20000;
 
-double PeakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0; // kilobytes on Linux
-}
 
 /// One printed row; plain data, so that it can cross the pipe from the child as bytes.
 struct Row
@@ -83,85 +79,10 @@ struct Report
   char Error[128] = "";
 };
 
-void Copy(char* target, std::size_t size, const std::string& text)
-{
-  std::snprintf(target, size, "%s", text.c_str());
-}
 
-/// Runs `work` in a forked child and returns its report through a pipe.
 Report RunInChild(const std::function<Report()>& work)
 {
-  Report report;
-  int channel[2];
-  if (pipe(channel) != 0)
-  {
-    Copy(report.Error, sizeof(report.Error), "pipe failed");
-    return report;
-  }
-  std::fflush(stdout); // a child must not repeat buffered output
-  const pid_t child = fork();
-  if (child == 0)
-  {
-    close(channel[0]);
-    Report result;
-    try
-    {
-      result = work();
-    }
-    catch (const std::exception& e)
-    {
-      Copy(result.Error, sizeof(result.Error), e.what());
-    }
-    catch (const faithful::InputError& e)
-    {
-      Copy(result.Error, sizeof(result.Error), e.Message);
-    }
-    catch (...)
-    {
-      Copy(result.Error, sizeof(result.Error), "unknown exception");
-    }
-    const char* bytes = reinterpret_cast<const char*>(&result);
-    std::size_t written = 0;
-    while (written < sizeof(result))
-    {
-      const ssize_t w = write(channel[1], bytes + written, sizeof(result) - written);
-      if (w <= 0)
-      {
-        break;
-      }
-      written += static_cast<std::size_t>(w);
-    }
-    _exit(0);
-  }
-  close(channel[1]);
-  if (child < 0)
-  {
-    close(channel[0]);
-    Copy(report.Error, sizeof(report.Error), "fork failed");
-    return report;
-  }
-  char* bytes = reinterpret_cast<char*>(&report);
-  std::size_t got = 0;
-  while (got < sizeof(report))
-  {
-    const ssize_t r = read(channel[0], bytes + got, sizeof(report) - got);
-    if (r <= 0)
-    {
-      break;
-    }
-    got += static_cast<std::size_t>(r);
-  }
-  close(channel[0]);
-  int status = 0;
-  waitpid(child, &status, 0);
-  if (got != sizeof(report))
-  {
-    report = Report{};
-    Copy(report.Error, sizeof(report.Error),
-      WIFSIGNALED(status) ? "child killed by signal " + std::to_string(WTERMSIG(status))
-                          : std::string("child returned no report"));
-  }
-  return report;
+  return faithful::testing::RunInChild<Report>(work);
 }
 
 /// True when two segments that are not neighbours along a polyline cross: the test of
@@ -343,7 +264,7 @@ void Evaluate(const CurveSet& truth, const PointList2& points, const std::vector
   }
   if (!row.Topology)
   {
-    Copy(row.Note, sizeof(row.Note), why);
+    faithful::testing::CopyText(row.Note, sizeof(row.Note), why);
   }
 }
 
@@ -352,11 +273,11 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples)
   Report report;
   faithful::CurveReconstructionParameters parameters;
   parameters.Estimation.FeatureSize = 0.0; // estimated from the data (the default is 1)
-  const double before = PeakMegabytes();
+  const double before = faithful::testing::PeakMegabytes();
   const auto start = std::chrono::steady_clock::now();
   const faithful::CurveReconstructionResult result = faithful::ReconstructCurves(samples, parameters);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double peak = PeakMegabytes();
+  const double peak = faithful::testing::PeakMegabytes();
 
   PointList2 centers;
   centers.reserve(result.Centers.size());
@@ -369,7 +290,7 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples)
   for (int k = 0; k < 2; ++k)
   {
     Row& row = report.Rows[k];
-    Copy(row.Method, sizeof(row.Method), names[k]);
+    faithful::testing::CopyText(row.Method, sizeof(row.Method), names[k]);
     row.Seconds = seconds;
     row.PeakMB = peak;
     row.GrowthMB = peak - before;
@@ -379,7 +300,7 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples)
       char note[96];
       std::snprintf(note, sizeof(note), "feature size %.3f%s, %zu not converged", result.FeatureSize,
         result.FeatureSizeEstimated ? " (estimated)" : "", result.NotConverged);
-      Copy(row.Note, sizeof(row.Note), note);
+      faithful::testing::CopyText(row.Note, sizeof(row.Note), note);
     }
   }
   report.TargetVertices = report.Rows[0].Vertices;
@@ -401,7 +322,7 @@ Report RunOtr2(const CurveSet& truth, const PointList2& samples, std::size_t tar
   }
   std::vector<Kernel::Point_2> isolatedPoints;
   std::vector<Kernel::Segment_2> segments;
-  const double before = PeakMegabytes();
+  const double before = faithful::testing::PeakMegabytes();
   const auto start = std::chrono::steady_clock::now();
   {
     Otr2 otr2(input); // builds the Delaunay triangulation: part of the method's cost
@@ -416,7 +337,7 @@ Report RunOtr2(const CurveSet& truth, const PointList2& samples, std::size_t tar
     otr2.list_output(std::back_inserter(isolatedPoints), std::back_inserter(segments));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double peak = PeakMegabytes();
+  const double peak = faithful::testing::PeakMegabytes();
 
   // Segments -> polylines: shared end points are the same triangulation vertex, so
   // exact coordinates identify them.
@@ -447,14 +368,14 @@ Report RunOtr2(const CurveSet& truth, const PointList2& samples, std::size_t tar
   const std::vector<Polyline> lines = faithful::ExtractPolylines(points.size(), edges);
 
   Row& row = report.Rows[0];
-  Copy(row.Method, sizeof(row.Method), "cgal-otr2");
+  faithful::testing::CopyText(row.Method, sizeof(row.Method), "cgal-otr2");
   row.Seconds = seconds;
   row.PeakMB = peak;
   row.GrowthMB = peak - before;
   Evaluate(truth, points, lines, isolated, row);
   if (row.Topology)
   {
-    Copy(row.Note, sizeof(row.Note),
+    faithful::testing::CopyText(row.Note, sizeof(row.Note),
       tolerance > 0.0 ? "wasserstein tolerance " + std::to_string(tolerance)
                       : "run_until " + std::to_string(targetVertices));
   }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // vtkLipschitzChewMesher's output does not depend on where the input is, how large it is
 // or how it is turned. The mesher normalises the problem (centre, unit diagonal), so scaled
-// by 1e-3 and 1e3 and translated, epsilon scales exactly (1e-6) and the mesh is the same
+// by 1e-3 and 1e3 and translated, epsilon scales to 1e-3 (the surface sample is thinned on
+// a grid, where rounding can move a point across a cell) and the mesh is the same
 // up to rounding, which Chew's refinement amplifies into a different but equally good
 // mesh: same topology and criteria, vertex count within 2%. Rotated, the axis-aligned
 // sampling differs too: vertex count within 5%, epsilon within 2%.
@@ -64,7 +65,7 @@ int TestLipschitzChewMesherInvariance(int, char*[])
       std::cerr << "FAILED scale " << scale << ": vertex count ratio " << count << "\n";
     }
     const double ratio = FieldValue(mesh, "Epsilon") / (scale * FieldValue(reference, "Epsilon"));
-    if (std::abs(ratio - 1.0) > 1e-6)
+    if (std::abs(ratio - 1.0) > 1e-3)
     {
       ++failures;
       std::cerr << "FAILED scale " << scale << ": epsilon does not scale (" << ratio << ")\n";

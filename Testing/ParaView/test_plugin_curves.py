@@ -11,7 +11,11 @@ Checks: output port 0 ("Curves") is one closed polyline whose points all lie wit
 Exits 0 on success, 1 with a message on stderr otherwise.
 """
 import builtins
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+from plugin_test import CheckFailed, check, run  # noqa: E402
 
 RADIUS = 2.0
 NOISE = 0.01
@@ -41,15 +45,6 @@ output = self.GetPolyDataOutput()
 output.SetPoints(points)
 output.SetVerts(verts)
 """.format(seed=SEED, samples=SAMPLES, radius=RADIUS, noise=NOISE)
-
-
-class CheckFailed(Exception):
-    pass
-
-
-def check(condition, message):
-    if not condition:
-        raise CheckFailed(message)
 
 
 def check_curves(curves):
@@ -130,18 +125,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    try:
-        status = main(sys.argv)
-    except CheckFailed as failure:
-        sys.stderr.write("FAILED: %s\n" % failure)
-        status = 1
-    except Exception:
-        import traceback
-
-        traceback.print_exc()
-        sys.stderr.write("FAILED: unexpected error (traceback above)\n")
-        status = 1
-    sys.stdout.flush()
-    sys.stderr.flush()
-    if status != 0:
-        sys.exit(status)
+    run(main)

@@ -10,16 +10,11 @@ angles at least 30 degrees. No rendering. Exits 0 on success, 1 with a message o
 """
 import builtins
 import math
+import os
 import sys
 
-
-class CheckFailed(Exception):
-    pass
-
-
-def check(condition, message):
-    if not condition:
-        raise CheckFailed(message)
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+from plugin_test import CheckFailed, check, run  # noqa: E402
 
 
 def check_mesh(mesh, what, tolerance=None):
@@ -69,18 +64,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    try:
-        status = main(sys.argv)
-    except CheckFailed as failure:
-        sys.stderr.write("FAILED: %s\n" % failure)
-        status = 1
-    except Exception:
-        import traceback
-
-        traceback.print_exc()
-        sys.stderr.write("FAILED: unexpected error (traceback above)\n")
-        status = 1
-    sys.stdout.flush()
-    sys.stderr.flush()
-    if status != 0:
-        sys.exit(status)
+    run(main)

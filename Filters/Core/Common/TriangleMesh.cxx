@@ -25,25 +25,63 @@ EdgeKey MakeEdge(std::uint32_t a, std::uint32_t b)
   return (static_cast<EdgeKey>(a) << 32) | b;
 }
 
-/// For every undirected edge, the triangles that have it.
-std::unordered_map<EdgeKey, std::vector<std::uint32_t>> EdgeTriangles(
-  const std::vector<Triangle>& triangles)
+/// For every undirected edge, the triangles that have it: (edge, triangle) pairs sorted by
+/// edge, so that an edge's triangles are one contiguous run (no allocation per edge).
+class EdgeIndex
 {
-  std::unordered_map<EdgeKey, std::vector<std::uint32_t>> edges;
-  edges.reserve(triangles.size() * 2);
-  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+public:
+  explicit EdgeIndex(const std::vector<Triangle>& triangles)
   {
-    const Triangle& tri = triangles[t];
-    for (int i = 0; i < 3; ++i)
+    this->Entries.reserve(triangles.size() * 3);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
     {
-      if (tri[i] != tri[(i + 1) % 3])
+      const Triangle& tri = triangles[t];
+      for (int i = 0; i < 3; ++i)
       {
-        edges[MakeEdge(tri[i], tri[(i + 1) % 3])].push_back(t);
+        if (tri[i] != tri[(i + 1) % 3])
+        {
+          this->Entries.emplace_back(MakeEdge(tri[i], tri[(i + 1) % 3]), t);
+        }
       }
     }
+    std::sort(this->Entries.begin(), this->Entries.end());
   }
-  return edges;
-}
+
+  /// Calls f(edge, first, last) for each edge with the range of its (edge, triangle) pairs.
+  template <class F>
+  void ForEachEdge(F f) const
+  {
+    for (auto begin = this->Entries.begin(); begin != this->Entries.end();)
+    {
+      auto end = begin;
+      while (end != this->Entries.end() && end->first == begin->first)
+      {
+        ++end;
+      }
+      f(begin->first, begin, end);
+      begin = end;
+    }
+  }
+
+  /// The (edge, triangle) pairs of one edge.
+  std::pair<std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator,
+    std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator>
+  Incident(std::uint32_t a, std::uint32_t b) const
+  {
+    const EdgeKey key = MakeEdge(a, b);
+    const auto first = std::lower_bound(this->Entries.begin(), this->Entries.end(),
+      std::make_pair(key, std::uint32_t(0)));
+    auto last = first;
+    while (last != this->Entries.end() && last->first == key)
+    {
+      ++last;
+    }
+    return { first, last };
+  }
+
+private:
+  std::vector<std::pair<EdgeKey, std::uint32_t>> Entries;
+};
 
 struct UnionFind
 {
@@ -85,7 +123,7 @@ int Direction(const Triangle& t, std::uint32_t a, std::uint32_t b)
 MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
 {
   MeshTopology topology;
-  const auto edges = EdgeTriangles(triangles);
+  const EdgeIndex edges(triangles);
   std::uint32_t maxVertex = 0;
   for (const Triangle& t : triangles)
   {
@@ -101,32 +139,32 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
     used[t[0]] = used[t[1]] = used[t[2]] = 1;
   }
   topology.Vertices = static_cast<std::size_t>(std::count(used.begin(), used.end(), 1));
-  topology.Edges = edges.size();
   UnionFind triangleSets(triangles.size());
-  for (const auto& [key, incident] : edges)
-  {
-    if (incident.size() == 1)
+  edges.ForEachEdge([&](EdgeKey key, auto first, auto last) {
+    const std::size_t count = static_cast<std::size_t>(last - first);
+    ++topology.Edges;
+    if (count == 1)
     {
       ++topology.BoundaryEdges;
     }
-    else if (incident.size() > 2)
+    else if (count > 2)
     {
       ++topology.NonManifoldEdges;
     }
-    for (std::size_t i = 1; i < incident.size(); ++i)
+    for (auto other = first + 1; other < last; ++other)
     {
-      triangleSets.Join(incident[0], incident[i]);
+      triangleSets.Join(first->second, other->second);
     }
-    if (incident.size() == 2)
+    if (count == 2)
     {
       const auto a = static_cast<std::uint32_t>(key >> 32);
       const auto b = static_cast<std::uint32_t>(key & 0xffffffffu);
-      if (Direction(triangles[incident[0]], a, b) == Direction(triangles[incident[1]], a, b))
+      if (Direction(triangles[first->second], a, b) == Direction(triangles[(first + 1)->second], a, b))
       {
         topology.Orientable = false; // only "consistently oriented" here; refined below
       }
     }
-  }
+  });
   for (std::uint32_t t = 0; t < triangles.size(); ++t)
   {
     topology.Components += triangleSets.Find(t) == t ? 1 : 0;
@@ -188,7 +226,7 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
 
 bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component)
 {
-  const auto edges = EdgeTriangles(triangles);
+  const EdgeIndex edges(triangles);
   const std::uint32_t unset = ~0u;
   component.assign(triangles.size(), unset);
   bool orientable = true;
@@ -213,9 +251,11 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
         {
           continue;
         }
-        const auto& incident = edges.at(MakeEdge(a, b));
-        for (std::uint32_t u : incident)
+        const auto [first, last] = edges.Incident(a, b);
+        const std::size_t incidentCount = static_cast<std::size_t>(last - first);
+        for (auto entry = first; entry != last; ++entry)
         {
+          const std::uint32_t u = entry->second;
           if (u == t)
           {
             continue;
@@ -224,13 +264,13 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
           {
             component[u] = next;
             // Across a manifold edge the neighbour must run b->a; flip it otherwise.
-            if (incident.size() == 2 && Direction(triangles[u], a, b) == 1)
+            if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
             {
               std::swap(triangles[u][0], triangles[u][1]);
             }
             stack.push_back(u);
           }
-          else if (incident.size() == 2 && Direction(triangles[u], a, b) == 1)
+          else if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
           {
             orientable = false;
           }

@@ -6,6 +6,7 @@
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
 #include <algorithm>
+#include <future>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -365,6 +366,13 @@ ChewResult MeshTriangleSurface(
     }
     box.Add(p);
   }
+  for (const Triangle& t : inputMesh.Triangles)
+  {
+    if (std::max({ t[0], t[1], t[2] }) >= inputMesh.Points.size())
+    {
+      throw InputError{ "a triangle refers to a point that does not exist" };
+    }
+  }
   const Normalization frame(box);
   const ChewParameters parameters = frame.ToNormalized(inputParameters);
   TriangleMesh mesh = inputMesh;
@@ -372,26 +380,33 @@ ChewResult MeshTriangleSurface(
   {
     p = frame.ToNormalized(p);
   }
+  // The input checks only produce warnings: they run beside the meshing, on the other core.
+  std::future<std::vector<std::string>> inputChecks =
+    std::async(std::launch::async, [&inputMesh] {
+      std::vector<std::string> warnings;
+      const MeshTopology topology = AnalyzeTopology(inputMesh.Triangles);
+      if (!topology.IsClosedManifold())
+      {
+        std::ostringstream message;
+        message << "the input mesh is not a closed 2-manifold (" << topology.BoundaryEdges
+                << " boundary edges, " << topology.NonManifoldEdges << " non-manifold edges, "
+                << topology.NonManifoldVertices
+                << " non-manifold vertices); Chew's guarantees assume a closed surface";
+        warnings.push_back(message.str());
+      }
+      if (CountSelfIntersections(inputMesh) > 0)
+      {
+        warnings.push_back("the input mesh intersects itself; Chew's guarantees assume an "
+                           "embedded surface and the output may not be a manifold");
+      }
+      return warnings;
+    });
+  // Joined on every path out, exceptions included (a future from std::async joins).
   const TriangleMeshOracle oracle(std::move(mesh));
-  const MeshTopology& topology = oracle.Topology();
-  std::vector<std::string> warnings;
-  if (!topology.IsClosedManifold())
-  {
-    std::ostringstream message;
-    message << "the input mesh is not a closed 2-manifold (" << topology.BoundaryEdges
-            << " boundary edges, " << topology.NonManifoldEdges << " non-manifold edges, "
-            << topology.NonManifoldVertices
-            << " non-manifold vertices); Chew's guarantees assume a closed surface";
-    warnings.push_back(message.str());
-  }
-  if (CountSelfIntersections(oracle.Mesh()) > 0)
-  {
-    warnings.push_back("the input mesh intersects itself; Chew's guarantees assume an embedded "
-                       "surface and the output may not be a manifold");
-  }
   const double spacing = parameters.RelativeSampleSpacing * oracle.Bounds().Diagonal();
   SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(), oracle.Area() };
   ChewResult result = MeshSurface(surface, Certify(surface, parameters), parameters, progress);
+  const std::vector<std::string> warnings = inputChecks.get();
   result.Warnings.insert(result.Warnings.begin(), warnings.begin(), warnings.end());
   frame.FromNormalized(result);
   return result;

@@ -370,17 +370,29 @@ public:
     }
     std::vector<std::uint32_t> component;
     OrientConsistently(result.Mesh.Triangles, component);
-    std::vector<double> vote;
-    for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
+    // The oracle's normal at up to 256 facets of each component decides its side: the
+    // component is already consistent, and oracle queries are not free.
+    std::vector<std::vector<std::uint32_t>> members;
+    for (std::uint32_t t = 0; t < result.Mesh.Triangles.size(); ++t)
     {
-      const Triangle& tri = result.Mesh.Triangles[t];
-      const PointList<3>& p = result.Mesh.Points;
-      const Vec3 normal = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);
-      if (component[t] >= vote.size())
+      if (component[t] >= members.size())
       {
-        vote.resize(component[t] + 1, 0.0);
+        members.resize(component[t] + 1);
       }
-      vote[component[t]] += normal.dot(this->Oracle.OutwardNormal(result.BallCenter[t]));
+      members[component[t]].push_back(t);
+    }
+    std::vector<double> vote(members.size(), 0.0);
+    for (std::size_t k = 0; k < members.size(); ++k)
+    {
+      const std::size_t stride = std::max<std::size_t>(1, members[k].size() / 256);
+      for (std::size_t m = 0; m < members[k].size(); m += stride)
+      {
+        const std::uint32_t t = members[k][m];
+        const Triangle& tri = result.Mesh.Triangles[t];
+        const PointList<3>& p = result.Mesh.Points;
+        const Vec3 normal = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);
+        vote[k] += normal.normalized().dot(this->Oracle.OutwardNormal(result.BallCenter[t]));
+      }
     }
     for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
     {

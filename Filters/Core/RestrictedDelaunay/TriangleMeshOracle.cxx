@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 namespace faithful
 {
@@ -32,7 +33,6 @@ Vec3 FromCgal(const K::Point_3& p)
 struct TriangleMeshOracle::Internals
 {
   TriangleMesh Mesh;
-  MeshTopology Topology;
   std::vector<CgalTriangle> Triangles; ///< non-degenerate ones, oriented
   std::vector<Vec3> Normals;           ///< per entry of Triangles
   Tree AabbTree;
@@ -66,7 +66,6 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh)
     }
   }
   Internals& s = *this->Self;
-  s.Topology = AnalyzeTopology(mesh.Triangles);
 
   // Orient: consistently across edges, then each component so that its signed volume is
   // positive (outward normals), which is what OutwardNormal promises.
@@ -110,8 +109,8 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh)
   {
     throw InputError{ "every triangle of the input mesh is degenerate" };
   }
+  // Distance queries (OutwardNormal, SquaredDistance) build CGAL's search tree on first use.
   s.AabbTree.rebuild(s.Triangles.begin(), s.Triangles.end());
-  s.AabbTree.accelerate_distance_queries();
 
   // Normal deviation between non-disjoint facets: all pairs around each vertex.
   std::vector<std::vector<std::uint32_t>> around(mesh.Points.size());
@@ -144,10 +143,6 @@ const TriangleMesh& TriangleMeshOracle::Mesh() const
 {
   return this->Self->Mesh;
 }
-const MeshTopology& TriangleMeshOracle::Topology() const
-{
-  return this->Self->Topology;
-}
 double TriangleMeshOracle::NormalDeviation() const
 {
   return this->Self->Deviation;
@@ -174,9 +169,9 @@ double TriangleMeshOracle::SquaredDistance(const Vec3& p) const
 void TriangleMeshOracle::Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const
 {
   const K::Segment_3 segment(ToCgal(a), ToCgal(b));
-  if (segment.is_degenerate() || !this->Self->AabbTree.do_intersect(segment))
+  if (segment.is_degenerate())
   {
-    return;
+    return; // one traversal, all_intersections: a do_intersect first would repeat it on hits
   }
   using Intersection = Tree::Intersection_and_primitive_id<K::Segment_3>::Type;
   std::vector<Intersection> found;
@@ -213,26 +208,58 @@ Vec3 TriangleMeshOracle::OutwardNormal(const Vec3& p) const
 
 SurfaceSample TriangleMeshOracle::Sample(double spacing) const
 {
-  // Each triangle on a barycentric grid of about `spacing`; at least its centroid.
+  // Each triangle on a barycentric grid of about `spacing` (at least its centroid), thinned
+  // to one point per cell of side `spacing` and per normal direction (a cube map of
+  // 6 x 4 x 4 cells): a mesh of many small triangles gives a sample of the requested
+  // resolution, not one point per triangle, while a crease keeps both of its sides.
   SurfaceSample sample;
   const Internals& s = *this->Self;
+  struct Key
+  {
+    long long X, Y, Z;
+    int Direction;
+    bool operator==(const Key& o) const { return X == o.X && Y == o.Y && Z == o.Z && Direction == o.Direction; }
+  };
+  struct KeyHash
+  {
+    std::size_t operator()(const Key& k) const
+    {
+      return static_cast<std::size_t>(k.X * 73856093ll ^ k.Y * 19349663ll ^ k.Z * 83492791ll ^ k.Direction * 2654435761ll);
+    }
+  };
+  std::unordered_set<Key, KeyHash> taken;
+  auto direction = [](const Vec3& n) {
+    int axis = 0;
+    n.cwiseAbs().maxCoeff(&axis);
+    const double major = std::max(std::abs(n[axis]), 1e-300);
+    auto cell = [&](double c) { return std::clamp(static_cast<int>((c / major + 1.0) * 2.0), 0, 3); };
+    return ((2 * axis + (n[axis] < 0.0 ? 1 : 0)) * 4 + cell(n[(axis + 1) % 3])) * 4 + cell(n[(axis + 2) % 3]);
+  };
+  auto add = [&](const Vec3& p, const Vec3& normal, int dir) {
+    const Key key{ static_cast<long long>(std::floor(p.x() / spacing)),
+      static_cast<long long>(std::floor(p.y() / spacing)), static_cast<long long>(std::floor(p.z() / spacing)), dir };
+    if (taken.insert(key).second)
+    {
+      sample.Points.push_back(p);
+      sample.Normals.push_back(normal);
+    }
+  };
   for (std::size_t t = 0; t < s.Triangles.size(); ++t)
   {
     const Vec3 a = FromCgal(s.Triangles[t][0]), b = FromCgal(s.Triangles[t][1]), c = FromCgal(s.Triangles[t][2]);
+    const int dir = direction(s.Normals[t]);
     const double longest = std::max({ (b - a).norm(), (c - b).norm(), (a - c).norm() });
     const int divisions = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 1000);
     if (divisions == 1)
     {
-      sample.Points.push_back((a + b + c) / 3.0);
-      sample.Normals.push_back(s.Normals[t]);
+      add((a + b + c) / 3.0, s.Normals[t], dir);
       continue;
     }
     for (int i = 0; i <= divisions; ++i)
       for (int j = 0; i + j <= divisions; ++j)
       {
         const double u = static_cast<double>(i) / divisions, v = static_cast<double>(j) / divisions;
-        sample.Points.push_back(a + u * (b - a) + v * (c - a));
-        sample.Normals.push_back(s.Normals[t]);
+        add(a + u * (b - a) + v * (c - a), s.Normals[t], dir);
       }
   }
   return sample;

@@ -16,12 +16,12 @@ class TriangleMeshOracle final : public SurfaceOracle
 {
 public:
   /// Throws InputError on an empty mesh, NaN/Inf coordinates or only degenerate triangles.
-  /// Open, non-manifold or self-intersecting meshes are accepted (Topology() tells).
+  /// Open, non-manifold or self-intersecting meshes are accepted (AnalyzeTopology and
+  /// CountSelfIntersections tell).
   explicit TriangleMeshOracle(TriangleMesh mesh);
   ~TriangleMeshOracle() override;
 
   const TriangleMesh& Mesh() const;
-  const MeshTopology& Topology() const;
   /// Largest angle between the normals of two triangles that share a vertex (radians):
   /// the normal deviation of Theorem 3.3 (ii).
   double NormalDeviation() const;

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What every benchmark needs to measure one method at a time: the method runs in a forked
+// child, so that its peak resident memory (getrusage ru_maxrss) is its own, and its report
+// (plain data with a char Error[] member) comes back through a pipe as bytes.
+#pragma once
+
+#include "Common/Geometry.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <string>
+#include <type_traits>
+
+namespace faithful::testing
+{
+inline double PeakMegabytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0; // kilobytes on Linux
+}
+
+inline void CopyText(char* target, std::size_t size, const std::string& text)
+{
+  std::snprintf(target, size, "%s", text.c_str());
+}
+
+/// Runs `work` in a forked child and returns its report through a pipe.
+template <class Report>
+Report RunInChild(const std::function<Report()>& work)
+{
+  static_assert(std::is_trivially_copyable<Report>::value, "the report crosses a pipe as bytes");
+  Report report;
+  int channel[2];
+  if (pipe(channel) != 0)
+  {
+    CopyText(report.Error, sizeof(report.Error), "pipe failed");
+    return report;
+  }
+  std::fflush(stdout); // a child must not repeat buffered output
+  const pid_t child = fork();
+  if (child == 0)
+  {
+    close(channel[0]);
+    Report result;
+    try
+    {
+      result = work();
+    }
+    catch (const std::exception& e)
+    {
+      CopyText(result.Error, sizeof(result.Error), e.what());
+    }
+    catch (const faithful::InputError& e)
+    {
+      CopyText(result.Error, sizeof(result.Error), e.Message);
+    }
+    catch (...)
+    {
+      CopyText(result.Error, sizeof(result.Error), "unknown exception");
+    }
+    const char* bytes = reinterpret_cast<const char*>(&result);
+    std::size_t written = 0;
+    while (written < sizeof(result))
+    {
+      const ssize_t w = write(channel[1], bytes + written, sizeof(result) - written);
+      if (w <= 0)
+      {
+        break;
+      }
+      written += static_cast<std::size_t>(w);
+    }
+    _exit(0);
+  }
+  close(channel[1]);
+  if (child < 0)
+  {
+    close(channel[0]);
+    CopyText(report.Error, sizeof(report.Error), "fork failed");
+    return report;
+  }
+  char* bytes = reinterpret_cast<char*>(&report);
+  std::size_t got = 0;
+  while (got < sizeof(report))
+  {
+    const ssize_t r = read(channel[0], bytes + got, sizeof(report) - got);
+    if (r <= 0)
+    {
+      break;
+    }
+    got += static_cast<std::size_t>(r);
+  }
+  close(channel[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (got != sizeof(report))
+  {
+    report = Report{};
+    CopyText(report.Error, sizeof(report.Error),
+      WIFSIGNALED(status) ? "child killed by signal " + std::to_string(WTERMSIG(status))
+                          : std::string("child returned no report"));
+  }
+  return report;
+}
+} // namespace faithful::testing
