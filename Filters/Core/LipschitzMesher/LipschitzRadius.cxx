@@ -222,8 +222,11 @@ double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, doub
   // 1-Lipschitz, Lemma 3.2), so a subset's minimum less its covering radius bounds the
   // minimum from below. Once that minimum is large against the covering radius it is good
   // enough, which spares most of the searches on big, smooth parts.
+  // The next subset is the size at which the current minimum would be large enough
+  // (covering(m) = spacing sqrt(n / m) <= best / 5), with 20% to spare, at least twice
+  // the last one.
   std::size_t done = 0;
-  for (std::size_t subset = std::min<std::size_t>(n, 2000);; subset = std::min(n, 4 * subset))
+  for (std::size_t subset = std::min<std::size_t>(n, 2000);;)
   {
     for (; done < subset; ++done)
     {
@@ -238,6 +241,8 @@ double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, doub
     {
       return best - covering;
     }
+    const double needed = 1.2 * static_cast<double>(n) * std::pow(5.0 * spacing / std::max(best, 1e-300), 2.0);
+    subset = static_cast<std::size_t>(std::min(static_cast<double>(n), std::max(2.0 * subset, needed)));
   }
   return best;
 }
