@@ -4,9 +4,11 @@ add_executable(FaithfulCoreTests
   TestCenterPoints.cxx
   TestNNCrust.cxx
   TestCurveReconstruction.cxx
-  TestChewMesher.cxx)
+  TestChewMesher.cxx
+  TestRefinementEngine.cxx)
 target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
-target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core GTest::gtest_main)
+# The engine test instantiates the CGAL refinement engine itself.
+target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core CGAL::CGAL GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(FaithfulCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)

@@ -28,7 +28,9 @@
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
 
 #include <algorithm>
 #include <array>
@@ -175,6 +177,8 @@ public:
   {
   }
 
+  static Vec3 Position(VertexHandle v) { return ToVec(Kind::Bare(v->point())); }
+
   Triangulation& GetTriangulation() { return this->Tr; }
   const Triangulation& GetTriangulation() const { return this->Tr; }
   const SurfaceOracle& GetOracle() const { return this->Oracle; }
@@ -183,10 +187,26 @@ public:
   /// insertion), then one scan of all facets. Returns false when the sites do not span 3D.
   bool InsertInitial(std::vector<Site> sites)
   {
-    CGAL::hilbert_sort(sites.begin(), sites.end(), this->Tr.geom_traits());
-    VertexHandle hint;
+    // Sorted through their bare points, which serves weighted sites too.
+    std::vector<Point> bare;
+    bare.reserve(sites.size());
     for (const Site& site : sites)
     {
+      bare.push_back(Kind::Bare(site));
+    }
+    std::vector<std::size_t> order(sites.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      order[k] = k;
+    }
+    using SortTraits = CGAL::Spatial_sort_traits_adapter_3<Kernel,
+      typename CGAL::Pointer_property_map<Point>::const_type>;
+    const std::vector<Point>& sorted = bare;
+    CGAL::hilbert_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(sorted)));
+    VertexHandle hint;
+    for (const std::size_t k : order)
+    {
+      const Site& site = sites[k];
       const std::size_t before = this->Tr.number_of_vertices();
       const VertexHandle v = hint == VertexHandle() ? this->Tr.insert(site) : this->Tr.insert(site, hint->cell());
       if (v != VertexHandle() && this->Tr.number_of_vertices() > before)
