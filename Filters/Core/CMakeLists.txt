@@ -12,6 +12,7 @@ add_library(FaithfulCore
   CenterPoints/CenterPointEstimator.cxx
   CenterPoints/CenterPointEstimator2.cxx
   CenterPoints/Pruning.cxx
+  DelPSC/PiecewiseSmoothComplex.cxx
   CurveReconstruction/NNCrust.cxx
   CurveReconstruction/NoisyCurveReconstruction.cxx)
 add_library(Faithful::Core ALIAS FaithfulCore)

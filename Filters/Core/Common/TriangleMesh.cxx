@@ -14,74 +14,7 @@ namespace faithful
 {
 namespace
 {
-using EdgeKey = std::uint64_t;
-
-EdgeKey MakeEdge(std::uint32_t a, std::uint32_t b)
-{
-  if (a > b)
-  {
-    std::swap(a, b);
-  }
-  return (static_cast<EdgeKey>(a) << 32) | b;
-}
-
-/// For every undirected edge, the triangles that have it: (edge, triangle) pairs sorted by
-/// edge, so that an edge's triangles are one contiguous run (no allocation per edge).
-class EdgeIndex
-{
-public:
-  explicit EdgeIndex(const std::vector<Triangle>& triangles)
-  {
-    this->Entries.reserve(triangles.size() * 3);
-    for (std::uint32_t t = 0; t < triangles.size(); ++t)
-    {
-      const Triangle& tri = triangles[t];
-      for (int i = 0; i < 3; ++i)
-      {
-        if (tri[i] != tri[(i + 1) % 3])
-        {
-          this->Entries.emplace_back(MakeEdge(tri[i], tri[(i + 1) % 3]), t);
-        }
-      }
-    }
-    std::sort(this->Entries.begin(), this->Entries.end());
-  }
-
-  /// Calls f(edge, first, last) for each edge with the range of its (edge, triangle) pairs.
-  template <class F>
-  void ForEachEdge(F f) const
-  {
-    for (auto begin = this->Entries.begin(); begin != this->Entries.end();)
-    {
-      auto end = begin;
-      while (end != this->Entries.end() && end->first == begin->first)
-      {
-        ++end;
-      }
-      f(begin->first, begin, end);
-      begin = end;
-    }
-  }
-
-  /// The (edge, triangle) pairs of one edge.
-  std::pair<std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator,
-    std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator>
-  Incident(std::uint32_t a, std::uint32_t b) const
-  {
-    const EdgeKey key = MakeEdge(a, b);
-    const auto first = std::lower_bound(this->Entries.begin(), this->Entries.end(),
-      std::make_pair(key, std::uint32_t(0)));
-    auto last = first;
-    while (last != this->Entries.end() && last->first == key)
-    {
-      ++last;
-    }
-    return { first, last };
-  }
-
-private:
-  std::vector<std::pair<EdgeKey, std::uint32_t>> Entries;
-};
+using EdgeKey = EdgeIndex::EdgeKey;
 
 struct UnionFind
 {
