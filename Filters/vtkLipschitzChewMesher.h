@@ -27,7 +27,8 @@
  * and cell data SurfaceBallRadius. Field data, the certificate: LipschitzConstant,
  * LipschitzAngle, LipschitzRadius, NormalDeviation (-1 for implicit input),
  * TheoremEpsilonBound, Epsilon, EpsilonFromTheorem, PreconditionsHold, HausdorffBound,
- * MaxRadiusEdgeRatio, MinAngle, MaxSurfaceBallRadius, PointCapReached, ClosedManifold,
+ * MaxRadiusEdgeRatio, MinAngle, MaxSurfaceBallRadius, PointCapReached, ManifoldInsertions
+ * (points the manifold repair added: see README), ClosedManifold,
  * EulerCharacteristic, and the string EpsilonChoice.
  */
 

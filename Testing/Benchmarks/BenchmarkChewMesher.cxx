@@ -45,7 +45,6 @@
 #include "Common/TriangleMesh.h"
 #include "ImplicitShapes.h"
 #include "LipschitzMesher/ChewMesher.h"
-#include "LipschitzMesher/LipschitzRadius.h"
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
@@ -65,10 +64,6 @@
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/make_surface_mesh.h>
 #include <CGAL/version.h>
-
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -450,28 +445,9 @@ Report RunFaithful(const Case& c)
   row.PeakMB = peak;
   row.GrowthMB = peak - before;
   Evaluate(c, result.Mesh, row);
-  // The setup of the call re-timed on its own (after the measurement above, so it does not
-  // touch peak_MB): the surface sample at RelativeSampleSpacing, the Lipschitz estimate
-  // behind the certificate and, for meshes, the oracle and the input self-intersection check.
-  {
-    const auto setupStart = std::chrono::steady_clock::now();
-    const double spacing = parameters.RelativeSampleSpacing * c.Bounds.Diagonal();
-    if (c.Implicit)
-    {
-      faithful::ImplicitSurfaceOracle oracle(c.Shape.Function, {}, c.Bounds);
-      faithful::ImplicitSurvey survey;
-      const faithful::SurfaceSample sample = oracle.Survey(spacing, 400, survey);
-      faithful::ChooseChewEpsilon(sample, spacing, -1.0, c.Epsilon);
-    }
-    else
-    {
-      const faithful::TriangleMeshOracle oracle(c.Input);
-      faithful::CountSelfIntersections(oracle.Mesh());
-      const faithful::SurfaceSample sample = oracle.Sample(spacing);
-      faithful::ChooseChewEpsilon(sample, spacing, oracle.NormalDeviation(), c.Epsilon);
-    }
-    row.SetupSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
-  }
+  // The part of the call before the first insertion (oracle, surface sample, Lipschitz
+  // estimate behind the certificate), as the mesher measured it.
+  row.SetupSeconds = result.SetupSeconds;
   std::string warnings;
   for (const std::string& w : result.Warnings)
   {

@@ -21,10 +21,6 @@
 #include <CGAL/Optimal_transportation_reconstruction_2.h>
 #include <CGAL/version.h>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>

@@ -4,6 +4,7 @@
 // Hausdorff distance stays within the certificate's bound, |E| ∝ Area/ε², bad input fails
 // clearly.
 #include "ImplicitShapes.h"
+#include "Polyhedra.h"
 #include "LipschitzMesher/ChewMesher.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
@@ -137,19 +138,7 @@ TEST(ChewMesher, VertexCountGrowsAsAreaOverEpsilonSquared)
 
 TEST(ChewMesher, PolyhedralCube)
 {
-  TriangleMesh cube;
-  for (int i = 0; i < 8; ++i)
-  {
-    cube.Points.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  }
-  // Outward-oriented quads (v0 v1 v2 v3), two triangles each.
-  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
-  for (const auto& q : quads)
-  {
-    cube.Triangles.push_back({ std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2]) });
-    cube.Triangles.push_back({ std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3]) });
-  }
+  const TriangleMesh cube = test::UnitCube();
   ChewParameters parameters;
   const ChewResult result = MeshTriangleSurface(cube, parameters, {});
   EXPECT_NEAR(result.Certificate.NormalDeviation, 3.14159265358979323846 / 2.0, 1e-9);

@@ -2,6 +2,7 @@
 // The piecewise smooth complex read off a polygonal model (seed 001's input): exact counts
 // of 0-, 1- and 2-faces on models where they are known.
 #include "DelPSC/PiecewiseSmoothComplex.h"
+#include "Polyhedra.h"
 
 #include <gtest/gtest.h>
 
@@ -12,23 +13,6 @@ namespace faithful
 {
 namespace
 {
-TriangleMesh UnitCube()
-{
-  TriangleMesh cube;
-  for (int i = 0; i < 8; ++i)
-  {
-    cube.Points.emplace_back(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  }
-  const int quads[6][4] = { { 0, 2, 3, 1 }, { 4, 5, 7, 6 }, { 0, 1, 5, 4 }, { 2, 6, 7, 3 },
-    { 0, 4, 6, 2 }, { 1, 3, 7, 5 } };
-  for (const auto& q : quads)
-  {
-    cube.Triangles.push_back({ std::uint32_t(q[0]), std::uint32_t(q[1]), std::uint32_t(q[2]) });
-    cube.Triangles.push_back({ std::uint32_t(q[0]), std::uint32_t(q[2]), std::uint32_t(q[3]) });
-  }
-  return cube;
-}
-
 /// A closed cylinder: side of `around` x `rings` quads, two fan caps.
 TriangleMesh Cylinder(std::uint32_t around, std::uint32_t rings)
 {
@@ -61,7 +45,7 @@ TriangleMesh Cylinder(std::uint32_t around, std::uint32_t rings)
 
 TEST(PiecewiseSmoothComplex, CubeHasEightCornersTwelveCurvesSixPatches)
 {
-  const PiecewiseSmoothComplex complex = ExtractPiecewiseSmoothComplex(UnitCube(), 30.0);
+  const PiecewiseSmoothComplex complex = ExtractPiecewiseSmoothComplex(test::UnitCube(), 30.0);
   EXPECT_EQ(complex.Corners.size(), 8u);
   EXPECT_EQ(complex.Curves.size(), 12u);
   EXPECT_EQ(complex.NumberOfPatches, 6u);
@@ -96,7 +80,7 @@ TEST(PiecewiseSmoothComplex, OpenMeshBoundaryAndEveryEdgeSharp)
   EXPECT_EQ(rims.NumberOfPatches, 1u);
   EXPECT_EQ(rims.Curves.size(), 2u);
   // A feature angle of 0: every edge with distinct normals is sharp, each triangle a patch.
-  const PiecewiseSmoothComplex all = ExtractPiecewiseSmoothComplex(UnitCube(), 0.0);
+  const PiecewiseSmoothComplex all = ExtractPiecewiseSmoothComplex(test::UnitCube(), 0.0);
   EXPECT_EQ(all.NumberOfPatches, 6u); // the diagonals of a face join coplanar triangles
   // On the cylinder the quads of one column of the side are coplanar (they stay one
   // patch) and so are the fan triangles of a cap: 24 columns + 2 caps.
@@ -109,7 +93,7 @@ TEST(PiecewiseSmoothComplex, OpenMeshBoundaryAndEveryEdgeSharp)
 
 TEST(PiecewiseSmoothComplex, NonManifoldEdgeAndGivenPatches)
 {
-  TriangleMesh fin = UnitCube();
+  TriangleMesh fin = test::UnitCube();
   fin.Points.emplace_back(0.5, -1.0, 0.0);
   fin.Triangles.push_back({ 0, 1, 8 }); // a third triangle on the edge (0, 1)
   const PiecewiseSmoothComplex complex = ExtractPiecewiseSmoothComplex(fin, 30.0);
@@ -118,8 +102,8 @@ TEST(PiecewiseSmoothComplex, NonManifoldEdgeAndGivenPatches)
   // Given patch ids split the bottom face along its diagonal.
   std::vector<std::uint32_t> given(12, 0);
   given[1] = 1;
-  const PiecewiseSmoothComplex split = ExtractPiecewiseSmoothComplex(UnitCube(), 30.0, given);
+  const PiecewiseSmoothComplex split = ExtractPiecewiseSmoothComplex(test::UnitCube(), 30.0, given);
   EXPECT_EQ(split.NumberOfPatches, 7u);
-  EXPECT_THROW(ExtractPiecewiseSmoothComplex(UnitCube(), 30.0, { 1, 2 }), InputError);
+  EXPECT_THROW(ExtractPiecewiseSmoothComplex(test::UnitCube(), 30.0, { 1, 2 }), InputError);
 }
 } // namespace faithful

@@ -118,6 +118,13 @@ int TestLipschitzChewMesher(int, char*[])
     mesher->SetInputData(faithful_test::ReadOffFile("dragknob.off"));
     mesher->Update();
     failures += CheckChewOutput(mesher->GetOutput(), 2, "dragknob");
+    // Its 93-degree creases are outside Theorem 7.1: Chew's criteria alone leave a few
+    // edges with one or three facets at this epsilon, which the manifold repair refines.
+    if (!(FieldValue(mesher->GetOutput(), "ManifoldInsertions") > 0.0))
+    {
+      ++failures;
+      std::cerr << "FAILED dragknob: expected the manifold repair to insert points\n";
+    }
     failures += faithful_test::CompareWithBaseline(mesher->GetOutput(), "LipschitzChewDragknob", { 1e-6, 1e-6 });
   }
   {

@@ -6,7 +6,6 @@
 // up to rounding, which Chew's refinement amplifies into a different but equally good
 // mesh: same topology and criteria, vertex count within 2%. Rotated, the axis-aligned
 // sampling differs too: vertex count within 5%, epsilon within 2%.
-#include "FaithfulRegression.h"
 #include "FaithfulTestData.h"
 #include "LipschitzChewChecks.h"
 

@@ -6,6 +6,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -19,6 +22,35 @@ using Vec3 = Vec<3>;
 
 template <int D>
 using PointList = std::vector<Vec<D>>;
+
+/// The cell of a regular grid of the given spacing that holds p, and a hash for it.
+using GridCell = std::array<long long, 3>;
+inline GridCell CellOf(const Vec3& p, double spacing)
+{
+  return { static_cast<long long>(std::floor(p.x() / spacing)),
+    static_cast<long long>(std::floor(p.y() / spacing)), static_cast<long long>(std::floor(p.z() / spacing)) };
+}
+struct GridCellHash
+{
+  std::size_t operator()(const GridCell& c) const
+  {
+    return static_cast<std::size_t>(c[0] * 73856093ll ^ c[1] * 19349663ll ^ c[2] * 83492791ll);
+  }
+};
+
+/// The cell of a cube map of directions that holds the direction n: the face of the major
+/// axis and sign, cut into 4 x 4 by the other two coordinates over the major one.
+constexpr int NumberOfDirectionCells = 6 * 4 * 4;
+inline int DirectionCell(const Vec3& n)
+{
+  int axis = 0;
+  n.cwiseAbs().maxCoeff(&axis);
+  const double major = std::max(std::abs(n[axis]), 1e-300);
+  auto cell = [&](double coordinate) {
+    return std::clamp(static_cast<int>((coordinate / major + 1.0) * 2.0), 0, 3);
+  };
+  return ((2 * axis + (n[axis] < 0.0 ? 1 : 0)) * 4 + cell(n[(axis + 1) % 3])) * 4 + cell(n[(axis + 2) % 3]);
+}
 
 /// Called with a fraction in [0, 1]; returning false asks the core to stop early.
 /// Always called from the thread that started the core.

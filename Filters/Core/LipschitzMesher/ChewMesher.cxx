@@ -6,10 +6,12 @@
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
 #include <algorithm>
+#include <chrono>
 #include <future>
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 
 namespace faithful
@@ -26,7 +28,45 @@ struct SurfaceDescription
   double SampleSpacing;
   double NormalDeviation; ///< -1 when unknown (implicit surfaces)
   double Area;
+  /// Whether S is known to be closed (asked only once refinement is done).
+  std::function<bool()> ExpectClosed;
 };
+
+/// Restricted facets on a restricted edge with one or three or more of them.
+std::vector<std::pair<Engine::FacetKey, std::uint64_t>> FacetsOnBadEdges(const Engine& engine)
+{
+  std::vector<Triangle> triangles;
+  std::vector<std::pair<Engine::FacetKey, std::uint64_t>> facets;
+  for (const auto& [key, facet] : engine.GetRestricted())
+  {
+    triangles.push_back({ key[0]->info(), key[1]->info(), key[2]->info() });
+    facets.emplace_back(key, facet.Stamp);
+  }
+  std::vector<char> bad(facets.size(), 0);
+  EdgeIndex(triangles).ForEachEdge([&](EdgeIndex::EdgeKey, auto first, auto last) {
+    if (last - first != 2)
+    {
+      for (auto entry = first; entry != last; ++entry)
+      {
+        bad[entry->second] = 1;
+      }
+    }
+  });
+  std::vector<std::pair<Engine::FacetKey, std::uint64_t>> result;
+  for (std::size_t f = 0; f < facets.size(); ++f)
+  {
+    if (bad[f])
+    {
+      result.push_back(facets[f]);
+    }
+  }
+  // Reproducible order: by vertex numbers, not by hash-table order.
+  std::sort(result.begin(), result.end(), [](const auto& a, const auto& b) {
+    return std::make_tuple(a.first[0]->info(), a.first[1]->info(), a.first[2]->info()) <
+      std::make_tuple(b.first[0]->info(), b.first[1]->info(), b.first[2]->info());
+  });
+  return result;
+}
 
 /// Radius of the circumcircle over the shortest edge (seed 002, footnote 1).
 double RadiusEdgeRatio(const std::array<Vec3, 3>& v)
@@ -64,22 +104,13 @@ PointList<3> SparseInitialPoints(const SurfaceSample& sample, double separation)
     order[i] = i;
   }
   std::shuffle(order.begin(), order.end(), std::mt19937(4242));
-  struct CellHash
-  {
-    std::size_t operator()(const std::array<long long, 3>& c) const
-    {
-      return static_cast<std::size_t>(c[0] * 73856093ll ^ c[1] * 19349663ll ^ c[2] * 83492791ll);
-    }
-  };
-  std::unordered_map<std::array<long long, 3>, std::vector<std::uint32_t>, CellHash> grid;
+  std::unordered_map<GridCell, std::vector<std::uint32_t>, GridCellHash> grid;
   PointList<3> chosen;
   const double squared = separation * separation;
   for (std::uint32_t i : order)
   {
     const Vec3& p = sample.Points[i];
-    const std::array<long long, 3> cell = { static_cast<long long>(std::floor(p.x() / separation)),
-      static_cast<long long>(std::floor(p.y() / separation)),
-      static_cast<long long>(std::floor(p.z() / separation)) };
+    const GridCell cell = CellOf(p, separation);
     bool near = false;
     for (long long dx = -1; dx <= 1 && !near; ++dx)
       for (long long dy = -1; dy <= 1 && !near; ++dy)
@@ -181,11 +212,14 @@ LipschitzCertificate Certify(const SurfaceDescription& surface, const ChewParame
     surface.Sample, surface.SampleSpacing, surface.NormalDeviation, parameters.Epsilon);
 }
 
+using Clock = std::chrono::steady_clock;
+
 ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertificate& certificate,
-  const ChewParameters& parameters, const ProgressCallback& progress)
+  const ChewParameters& parameters, const ProgressCallback& progress, Clock::time_point start)
 {
   ChewResult result;
   result.Certificate = certificate;
+  result.SetupSeconds = std::chrono::duration<double>(Clock::now() - start).count();
   const double epsilon = result.Certificate.Epsilon;
   if (!(epsilon > 0.0))
   {
@@ -227,36 +261,75 @@ ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertifi
 
   // Chew's refinement loop; bounded by the point cap, and abortable.
   const double expected = std::max(1.0, surface.Area / (2.6 * squaredEpsilon));
-  Engine::FacetKey key;
-  Engine::RestrictedFacet facet;
   std::size_t vertices = engine.GetTriangulation().number_of_vertices();
-  while (engine.PopWorst(key, facet))
-  {
-    if (vertices >= parameters.MaxNumberOfPoints)
-    {
-      result.Certificate.PointCapReached = true;
-      break;
-    }
-    if (engine.Insert(rdt::Delaunay::MakeSite(facet.Center, 0.0), engine.Hint(key)) == Engine::VertexHandle())
+  // Inserts a restricted facet's ball center; false when that is impossible (the center is
+  // already a vertex) or changed nothing (in exact arithmetic the center conflicts with a
+  // cell next to the facet, so the facet is recomputed; rounding can leave it untouched).
+  auto refineFacet = [&](const Engine::FacetKey& key, const Vec3& center, std::uint64_t stamp) {
+    if (engine.Insert(rdt::Delaunay::MakeSite(center, 0.0), engine.Hint(key)) == Engine::VertexHandle())
     {
       engine.Accept(key);
       ++result.UnrefinableFacets;
-      continue;
+      return false;
     }
     ++vertices;
-    ++result.RefinementInsertions;
-    // In exact arithmetic the ball center conflicts with a cell next to the facet, so the
-    // facet is recomputed; if rounding left it untouched, do not wait for it forever.
-    if (engine.IsUnchanged(key, facet.Stamp))
+    if (engine.IsUnchanged(key, stamp))
     {
       engine.Accept(key);
       ++result.UnrefinableFacets;
     }
-    if ((result.RefinementInsertions & 511u) == 0 && progress &&
-      !progress(0.1 + 0.8 * std::min(0.99, static_cast<double>(vertices) / expected)))
+    return true;
+  };
+  // Chew's refinement loop; bounded by the point cap, and abortable.
+  auto refine = [&]() {
+    Engine::FacetKey key;
+    Engine::RestrictedFacet facet;
+    while (engine.PopWorst(key, facet))
     {
-      throw Aborted{};
+      if (vertices >= parameters.MaxNumberOfPoints)
+      {
+        result.Certificate.PointCapReached = true;
+        return;
+      }
+      if (refineFacet(key, facet.Center, facet.Stamp))
+      {
+        ++result.RefinementInsertions;
+      }
+      if ((result.RefinementInsertions & 511u) == 0 && progress &&
+        !progress(0.1 + 0.8 * std::min(0.99, static_cast<double>(vertices) / expected)))
+      {
+        throw Aborted{};
+      }
     }
+  };
+  refine();
+  // Outside Theorem 7.1 (creases beyond its angle) Chew's two criteria can leave a few
+  // restricted edges with one or three facets. As CGAL's Manifold_tag does, the facets on
+  // such edges of a surface known to be closed are then refined too, and Chew's loop runs
+  // again; a bounded number of rounds.
+  for (int round = 0; round < 16 && !result.Certificate.PointCapReached && surface.ExpectClosed &&
+       surface.ExpectClosed();
+       ++round)
+  {
+    const auto onBadEdges = FacetsOnBadEdges(engine);
+    if (onBadEdges.empty())
+    {
+      break;
+    }
+    for (const auto& [key, stamp] : onBadEdges)
+    {
+      const auto found = engine.GetRestricted().find(key);
+      if (found == engine.GetRestricted().end() || found->second.Stamp != stamp ||
+        vertices >= parameters.MaxNumberOfPoints)
+      {
+        continue; // changed by an earlier insertion of this round
+      }
+      if (refineFacet(key, found->second.Center, stamp))
+      {
+        ++result.ManifoldInsertions;
+      }
+    }
+    refine();
   }
 
   Engine::RestrictedMesh restricted = engine.Extract();
@@ -305,6 +378,7 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
   const std::function<Vec3(const Vec3&)>& gradient, const Box3& inputBounds,
   const ChewParameters& inputParameters, const ProgressCallback& progress)
 {
+  const Clock::time_point start = Clock::now();
   CheckParameters(inputParameters);
   if (inputBounds.IsEmpty())
   {
@@ -327,18 +401,19 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
   {
     std::ostringstream message;
     message << "the implicit function has no zero set in the bounds at the sampling resolution "
-            << spacing << " (its values range over [" << survey.MinimumValue << ", "
+            << spacing * frame.Scale << " (its values range over [" << survey.MinimumValue << ", "
             << survey.MaximumValue << "])";
     throw InputError{ message.str() };
   }
   // A surface crossing a cubic grid of spacing h cuts about 1.5 edges per h² of area.
   const double area = static_cast<double>(survey.Crossings) * spacing * spacing / 1.5;
-  SurfaceDescription surface{ oracle, std::move(sample), spacing, -1.0, area };
+  SurfaceDescription surface{ oracle, std::move(sample), spacing, -1.0, area,
+    [cut = survey.CutsBounds] { return !cut; } };
   const LipschitzCertificate certificate = Certify(surface, parameters);
   // Two crossings of a dual edge closer than ε/4 may be missed: below the mesh's resolution.
   oracle.SetMarchingStep(certificate.Epsilon / 4.0);
   oracle.SetPrecision(1e-6 * certificate.Epsilon);
-  ChewResult result = MeshSurface(surface, certificate, parameters, progress);
+  ChewResult result = MeshSurface(surface, certificate, parameters, progress, start);
   if (survey.CutsBounds)
   {
     result.Warnings.insert(result.Warnings.begin(),
@@ -352,6 +427,7 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
 ChewResult MeshTriangleSurface(
   const TriangleMesh& inputMesh, const ChewParameters& inputParameters, const ProgressCallback& progress)
 {
+  const Clock::time_point start = Clock::now();
   CheckParameters(inputParameters);
   if (inputMesh.Points.empty() || inputMesh.Triangles.empty())
   {
@@ -380,33 +456,34 @@ ChewResult MeshTriangleSurface(
   {
     p = frame.ToNormalized(p);
   }
-  // The input checks only produce warnings: they run beside the meshing, on the other core.
-  std::future<std::vector<std::string>> inputChecks =
-    std::async(std::launch::async, [&inputMesh] {
-      std::vector<std::string> warnings;
-      const MeshTopology topology = AnalyzeTopology(inputMesh.Triangles);
-      if (!topology.IsClosedManifold())
-      {
-        std::ostringstream message;
-        message << "the input mesh is not a closed 2-manifold (" << topology.BoundaryEdges
-                << " boundary edges, " << topology.NonManifoldEdges << " non-manifold edges, "
-                << topology.NonManifoldVertices
-                << " non-manifold vertices); Chew's guarantees assume a closed surface";
-        warnings.push_back(message.str());
-      }
-      if (CountSelfIntersections(inputMesh) > 0)
-      {
-        warnings.push_back("the input mesh intersects itself; Chew's guarantees assume an "
-                           "embedded surface and the output may not be a manifold");
-      }
-      return warnings;
-    });
+  // The input checks run beside the meshing, on the other core: the topology (whose
+  // closedness the manifold repair asks for) and the self-intersection test.
+  std::shared_future<MeshTopology> inputTopology =
+    std::async(std::launch::async, [&inputMesh] { return AnalyzeTopology(inputMesh.Triangles); }).share();
+  std::future<std::size_t> inputIntersections =
+    std::async(std::launch::async, [&inputMesh] { return CountSelfIntersections(inputMesh); });
   // Joined on every path out, exceptions included (a future from std::async joins).
   const TriangleMeshOracle oracle(std::move(mesh));
   const double spacing = parameters.RelativeSampleSpacing * oracle.Bounds().Diagonal();
-  SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(), oracle.Area() };
-  ChewResult result = MeshSurface(surface, Certify(surface, parameters), parameters, progress);
-  const std::vector<std::string> warnings = inputChecks.get();
+  SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(),
+    oracle.Area(), [&inputTopology] { return inputTopology.get().IsClosedManifold(); } };
+  ChewResult result = MeshSurface(surface, Certify(surface, parameters), parameters, progress, start);
+  std::vector<std::string> warnings;
+  const MeshTopology& topology = inputTopology.get();
+  if (!topology.IsClosedManifold())
+  {
+    std::ostringstream message;
+    message << "the input mesh is not a closed 2-manifold (" << topology.BoundaryEdges
+            << " boundary edges, " << topology.NonManifoldEdges << " non-manifold edges, "
+            << topology.NonManifoldVertices
+            << " non-manifold vertices); Chew's guarantees assume a closed surface";
+    warnings.push_back(message.str());
+  }
+  if (inputIntersections.get() > 0)
+  {
+    warnings.push_back("the input mesh intersects itself; Chew's guarantees assume an embedded "
+                       "surface and the output may not be a manifold");
+  }
   result.Warnings.insert(result.Warnings.begin(), warnings.begin(), warnings.end());
   frame.FromNormalized(result);
   return result;

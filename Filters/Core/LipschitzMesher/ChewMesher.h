@@ -32,6 +32,13 @@ struct ChewResult
   MeshTopology Topology;
   LipschitzCertificate Certificate;
   std::size_t RefinementInsertions = 0;
+  /// Insertions by the manifold repair: ball centers of facets on restricted edges with
+  /// other than two facets, on a surface known to be closed (Chew's criteria alone do not
+  /// prevent them outside Theorem 7.1).
+  std::size_t ManifoldInsertions = 0;
+  /// Time on the calling thread before the first insertion: oracle, surface sample and
+  /// the Lipschitz estimate behind the certificate (for benchmarks).
+  double SetupSeconds = 0.0;
   /// Bad facets left as they are: their ball center was already a vertex, or (rounding)
   /// inserting it did not change them. Zero in every test.
   std::size_t UnrefinableFacets = 0;

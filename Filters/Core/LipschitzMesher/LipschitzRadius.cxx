@@ -2,8 +2,10 @@
 #include "LipschitzMesher/LipschitzRadius.h"
 
 #include "Common/KdTree.h"
+#include "Common/Parallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <cmath>
 #include <numeric>
@@ -56,23 +58,13 @@ public:
   explicit NormalBuckets(const SurfaceSample& sample)
     : Sample(sample)
   {
-    constexpr int grid = 4;
-    std::vector<std::vector<std::uint32_t>> members(6 * grid * grid);
+    std::vector<std::vector<std::uint32_t>> members(NumberOfDirectionCells);
     for (std::uint32_t i = 0; i < sample.Points.size(); ++i)
     {
-      const Vec3& n = sample.Normals[i];
-      if (n.squaredNorm() == 0.0)
+      if (sample.Normals[i].squaredNorm() > 0.0)
       {
-        continue;
+        members[DirectionCell(sample.Normals[i])].push_back(i);
       }
-      int axis = 0;
-      n.cwiseAbs().maxCoeff(&axis);
-      const double major = std::abs(n[axis]);
-      auto cell = [&](double coordinate) {
-        return std::clamp(static_cast<int>((coordinate / major + 1.0) * 0.5 * grid), 0, grid - 1);
-      };
-      const int face = 2 * axis + (n[axis] < 0.0 ? 1 : 0);
-      members[(face * grid + cell(n[(axis + 1) % 3])) * grid + cell(n[(axis + 2) % 3])].push_back(i);
     }
     this->Parts.reserve(members.size());
     for (auto& ids : members)
@@ -221,27 +213,37 @@ double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, doub
   // From growing subsets of the points: r(p) changes by at most |p - q| from q to p (lr is
   // 1-Lipschitz, Lemma 3.2), so a subset's minimum less its covering radius bounds the
   // minimum from below. Once that minimum is large against the covering radius it is good
-  // enough, which spares most of the searches on big, smooth parts.
-  // The next subset is the size at which the current minimum would be large enough
-  // (covering(m) = spacing sqrt(n / m) <= best / 5), with 20% to spare, at least twice
-  // the last one.
+  // enough (covering <= best / Accuracy: the estimate at most 1/Accuracy below the whole
+  // sample's), which spares most of the searches on big, smooth parts. The next subset is
+  // the size at which the current minimum would be large enough (covering(m) =
+  // spacing sqrt(n / m)), with 20% to spare, at least twice the last one.
+  constexpr double Accuracy = 10.0;
   std::size_t done = 0;
   for (std::size_t subset = std::min<std::size_t>(n, 2000);;)
   {
-    for (; done < subset; ++done)
-    {
-      buckets.Query(order[done], theta, cosTheta, skip, best);
-    }
+    // Both cores: the minimum over a subset does not depend on the order of its queries
+    // (a shared radius that only shrinks merely prunes the searches).
+    std::atomic<double> shared{ best };
+    ParallelFor(subset - done, [&](std::size_t k) {
+      double local = shared.load(std::memory_order_relaxed);
+      buckets.Query(order[done + k], theta, cosTheta, skip, local);
+      double current = shared.load(std::memory_order_relaxed);
+      while (local < current && !shared.compare_exchange_weak(current, local))
+      {
+      }
+    }, {}, 0.0, 1.0);
+    best = shared.load();
+    done = subset;
     const double covering = spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(subset));
     if (subset == n)
     {
       break;
     }
-    if (best >= 5.0 * covering)
+    if (best >= Accuracy * covering)
     {
       return best - covering;
     }
-    const double needed = 1.2 * static_cast<double>(n) * std::pow(5.0 * spacing / std::max(best, 1e-300), 2.0);
+    const double needed = 1.2 * static_cast<double>(n) * std::pow(Accuracy * spacing / std::max(best, 1e-300), 2.0);
     subset = static_cast<std::size_t>(std::min(static_cast<double>(n), std::max(2.0 * subset, needed)));
   }
   return best;

@@ -181,7 +181,6 @@ public:
 
   Triangulation& GetTriangulation() { return this->Tr; }
   const Triangulation& GetTriangulation() const { return this->Tr; }
-  const SurfaceOracle& GetOracle() const { return this->Oracle; }
 
   /// Insertion along a Hilbert curve (deterministic, unlike CGAL's randomised range
   /// insertion), then one scan of all facets. Returns false when the sites do not span 3D.
@@ -307,22 +306,6 @@ public:
     return found != this->Restricted.end() && found->second.Stamp == stamp;
   }
 
-  /// Re-evaluates every restricted facet against a (new) criterion.
-  void SetCriterion(Criterion criterion)
-  {
-    this->Bad = std::move(criterion);
-    this->Queue = {};
-    for (auto& [key, facet] : this->Restricted)
-    {
-      facet.Priority = this->Bad(facet);
-      facet.Stamp = ++this->Clock;
-      if (facet.Priority > 0.0)
-      {
-        this->Queue.push({ facet.Priority, key, facet.Stamp, Ids(key) });
-      }
-    }
-  }
-
   /// Marks a facet as accepted although its criterion says bad (its refinement point could
   /// not be inserted); it is reconsidered if a later insertion changes it.
   void Accept(const FacetKey& key)
@@ -337,15 +320,6 @@ public:
   const std::unordered_map<FacetKey, RestrictedFacet, FacetKeyHash>& GetRestricted() const
   {
     return this->Restricted;
-  }
-  std::size_t NumberOfBadFacets() const
-  {
-    std::size_t bad = 0;
-    for (const auto& entry : this->Restricted)
-    {
-      bad += entry.second.Priority > 0.0 ? 1 : 0;
-    }
-    return bad;
   }
   /// The restricted facets as a triangle mesh, consistently oriented, each edge-connected
   /// component turned so that its normals agree with the oracle's outward normals.
@@ -401,6 +375,7 @@ public:
       }
       members[component[t]].push_back(t);
     }
+    const PointList<3> normals = TriangleNormals(result.Mesh);
     std::vector<double> vote(members.size(), 0.0);
     for (std::size_t k = 0; k < members.size(); ++k)
     {
@@ -408,10 +383,7 @@ public:
       for (std::size_t m = 0; m < members[k].size(); m += stride)
       {
         const std::uint32_t t = members[k][m];
-        const Triangle& tri = result.Mesh.Triangles[t];
-        const PointList<3>& p = result.Mesh.Points;
-        const Vec3 normal = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]);
-        vote[k] += normal.normalized().dot(this->Oracle.OutwardNormal(result.BallCenter[t]));
+        vote[k] += normals[t].dot(this->Oracle.OutwardNormal(result.BallCenter[t]));
       }
     }
     for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)

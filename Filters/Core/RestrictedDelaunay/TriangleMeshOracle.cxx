@@ -32,7 +32,6 @@ Vec3 FromCgal(const K::Point_3& p)
 
 struct TriangleMeshOracle::Internals
 {
-  TriangleMesh Mesh;
   std::vector<CgalTriangle> Triangles; ///< non-degenerate ones, oriented
   std::vector<Vec3> Normals;           ///< per entry of Triangles
   Tree AabbTree;
@@ -134,15 +133,10 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh)
       }
   }
   s.Deviation = std::acos(std::clamp(minCos, -1.0, 1.0));
-  s.Mesh = std::move(mesh);
 }
 
 TriangleMeshOracle::~TriangleMeshOracle() = default;
 
-const TriangleMesh& TriangleMeshOracle::Mesh() const
-{
-  return this->Self->Mesh;
-}
 double TriangleMeshOracle::NormalDeviation() const
 {
   return this->Self->Deviation;
@@ -214,31 +208,16 @@ SurfaceSample TriangleMeshOracle::Sample(double spacing) const
   // resolution, not one point per triangle, while a crease keeps both of its sides.
   SurfaceSample sample;
   const Internals& s = *this->Self;
-  struct Key
-  {
-    long long X, Y, Z;
-    int Direction;
-    bool operator==(const Key& o) const { return X == o.X && Y == o.Y && Z == o.Z && Direction == o.Direction; }
-  };
   struct KeyHash
   {
-    std::size_t operator()(const Key& k) const
+    std::size_t operator()(const std::pair<GridCell, int>& key) const
     {
-      return static_cast<std::size_t>(k.X * 73856093ll ^ k.Y * 19349663ll ^ k.Z * 83492791ll ^ k.Direction * 2654435761ll);
+      return GridCellHash()(key.first) ^ static_cast<std::size_t>(key.second * 2654435761ll);
     }
   };
-  std::unordered_set<Key, KeyHash> taken;
-  auto direction = [](const Vec3& n) {
-    int axis = 0;
-    n.cwiseAbs().maxCoeff(&axis);
-    const double major = std::max(std::abs(n[axis]), 1e-300);
-    auto cell = [&](double c) { return std::clamp(static_cast<int>((c / major + 1.0) * 2.0), 0, 3); };
-    return ((2 * axis + (n[axis] < 0.0 ? 1 : 0)) * 4 + cell(n[(axis + 1) % 3])) * 4 + cell(n[(axis + 2) % 3]);
-  };
-  auto add = [&](const Vec3& p, const Vec3& normal, int dir) {
-    const Key key{ static_cast<long long>(std::floor(p.x() / spacing)),
-      static_cast<long long>(std::floor(p.y() / spacing)), static_cast<long long>(std::floor(p.z() / spacing)), dir };
-    if (taken.insert(key).second)
+  std::unordered_set<std::pair<GridCell, int>, KeyHash> taken;
+  auto add = [&](const Vec3& p, const Vec3& normal, int direction) {
+    if (taken.insert({ CellOf(p, spacing), direction }).second)
     {
       sample.Points.push_back(p);
       sample.Normals.push_back(normal);
@@ -247,7 +226,7 @@ SurfaceSample TriangleMeshOracle::Sample(double spacing) const
   for (std::size_t t = 0; t < s.Triangles.size(); ++t)
   {
     const Vec3 a = FromCgal(s.Triangles[t][0]), b = FromCgal(s.Triangles[t][1]), c = FromCgal(s.Triangles[t][2]);
-    const int dir = direction(s.Normals[t]);
+    const int dir = DirectionCell(s.Normals[t]);
     const double longest = std::max({ (b - a).norm(), (c - b).norm(), (a - c).norm() });
     const int divisions = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 1000);
     if (divisions == 1)

@@ -21,7 +21,6 @@ public:
   explicit TriangleMeshOracle(TriangleMesh mesh);
   ~TriangleMeshOracle() override;
 
-  const TriangleMesh& Mesh() const;
   /// Largest angle between the normals of two triangles that share a vertex (radians):
   /// the normal deviation of Theorem 3.3 (ii).
   double NormalDeviation() const;
