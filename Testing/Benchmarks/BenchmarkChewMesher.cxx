@@ -708,8 +708,8 @@ int main(int argc, char* argv[])
   }
 
   std::printf("# Faithful Chew mesher (MeshImplicitSurface / MeshTriangleSurface, given eps) vs CGAL %s "
-              "make_surface_mesh (implicit) and Mesh_3 (meshes), single-threaded; Faithful's mesh "
-              "path checks its input (topology, self-intersection) on a second thread\n",
+              "make_surface_mesh (implicit) and Mesh_3 (meshes), single-threaded; Faithful uses the "
+              "second core for its Lipschitz estimate and (meshes) its input checks\n",
     CGAL_VERSION_STR);
   std::printf("# eps = diag(bounds)/%g; CGAL: angle 30, radius/size eps, distance eps; Mesh_3 without "
               "features, no cell criterion, no_perturb, no_exude%s; CGAL random seed %u\n",
