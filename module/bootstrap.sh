@@ -14,7 +14,14 @@ faithful_common_packages="cmake ninja-build g++ ccache libcgal-dev libgmp-dev li
 libeigen3-dev libtbb-dev libnanoflann-dev libgtest-dev libbenchmark-dev xvfb xauth \
 python3-numpy"
 faithful_stack_a_packages="libvtk9-dev python3-vtk9"
-faithful_stack_b_packages="paraview paraview-dev python3-paraview"
+# paraview-dev's CMake config (VTK's find-packages) needs the -dev packages of VTK's
+# third-party libraries and MPI but does not depend on them; stack a gets them through
+# libvtk9-dev, a fresh machine asked for stack b does not (seen: "MPI::MPI_C includes
+# non-existent path", "Could NOT find double-conversion").
+faithful_stack_b_packages="paraview paraview-dev python3-paraview libopenmpi-dev \
+libdouble-conversion-dev libutfcpp-dev zlib1g-dev libtiff-dev libtheora-dev libpng-dev \
+libxml2-dev liblzma-dev liblz4-dev libjpeg-dev libglew-dev libgl2ps-dev libfreetype6-dev \
+libexpat1-dev libx11-dev libgl-dev libpython3-dev"
 
 faithful_installed() { dpkg-query -W -f='${Status}\n' "$@" 2>/dev/null | grep -c "install ok installed" | grep -qx "$#"; }
 
