@@ -13,6 +13,8 @@ add_library(FaithfulCore
   CenterPoints/CenterPointEstimator2.cxx
   CenterPoints/Pruning.cxx
   DelPSC/PiecewiseSmoothComplex.cxx
+  DelPSC/Protection.cxx
+  DelPSC/DelPSCMesher.cxx
   CurveReconstruction/NNCrust.cxx
   CurveReconstruction/NoisyCurveReconstruction.cxx)
 add_library(Faithful::Core ALIAS FaithfulCore)

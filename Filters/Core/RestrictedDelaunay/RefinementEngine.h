@@ -37,6 +37,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -72,6 +73,7 @@ struct Delaunay
   using Triangulation = CGAL::Delaunay_triangulation_3<Traits, Tds>;
   using Site = Point;
 
+  static constexpr bool Weighted = false;
   static Point Bare(const Site& s) { return s; }
   static double Weight(const Site&) { return 0.0; }
   static Site MakeSite(const Vec3& p, double) { return ToPoint(p); }
@@ -103,11 +105,15 @@ struct Regular
   using Traits = CGAL::Robust_weighted_circumcenter_filtered_traits_3<Kernel>;
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Traits,
     CGAL::Regular_triangulation_vertex_base_3<Traits>>;
-  using Cb = CGAL::Regular_triangulation_cell_base_3<Traits>;
+  // Hidden points are discarded: a vertex that a larger ball hides is deleted (the engine
+  // reports it, see LastHidden), never revived without its info by a later removal.
+  using Cb = CGAL::Regular_triangulation_cell_base_3<Traits, CGAL::Triangulation_cell_base_3<Traits>,
+    CGAL::Discard_hidden_points>;
   using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using Triangulation = CGAL::Regular_triangulation_3<Traits, Tds>;
   using Site = Kernel::Weighted_point_3;
 
+  static constexpr bool Weighted = true;
   static Point Bare(const Site& s) { return s.point(); }
   static double Weight(const Site& s) { return s.weight(); }
   static Site MakeSite(const Vec3& p, double weight) { return Site(ToPoint(p), weight); }
@@ -165,6 +171,26 @@ public:
     double SquaredRadius = 0.0;
     double Priority = 0.0; ///< > 0: bad, refine it; 0: good
     std::uint64_t Stamp = 0;
+    /// Labeled oracles only: the farthest crossing on each part of S the dual edge meets
+    /// (DelPSC's size(t, σ) per 2-face σ); Center is the farthest of them all.
+    struct PartBall
+    {
+      std::uint32_t Label;
+      Vec3 Center;
+      double SquaredRadius;
+    };
+    std::vector<PartBall> Parts;
+    bool OnPart(std::uint32_t label) const
+    {
+      for (const PartBall& part : this->Parts)
+      {
+        if (part.Label == label)
+        {
+          return true;
+        }
+      }
+      return false;
+    }
   };
 
   /// Priority of a restricted facet: > 0 asks for refinement (larger first), 0 accepts it.
@@ -176,6 +202,14 @@ public:
     , Region(oracle.Bounds())
   {
   }
+
+  /// Crossings carry the oracle's labels (RestrictedFacet::Parts is filled).
+  void SetLabeled(bool labeled) { this->Labeled = labeled; }
+  /// Called with every restricted facet that appears or disappears (DelPSC re-checks the
+  /// disk condition at its vertices).
+  void SetObserver(std::function<void(const FacetKey&)> observer) { this->Observer = std::move(observer); }
+  /// The vertices (info ids) the last Insert hid and deleted (weighted case only).
+  const std::vector<std::uint32_t>& LastHidden() const { return this->Hidden; }
 
   static Vec3 Position(VertexHandle v) { return ToVec(Kind::Bare(v->point())); }
 
@@ -251,6 +285,34 @@ public:
         this->Unregister(this->Key(c, i));
       }
     }
+    this->Hidden.clear();
+    if (Kind::Weighted)
+    {
+      // A vertex of the hole that is not on its boundary disappears (hidden by the site).
+      this->OnBoundary.clear();
+      for (const Facet& f : this->Boundary)
+      {
+        for (int m = 1; m < 4; ++m)
+        {
+          this->OnBoundary.push_back(f.first->vertex((f.second + m) & 3));
+        }
+      }
+      std::sort(this->OnBoundary.begin(), this->OnBoundary.end());
+      for (const CellHandle& c : this->Conflicts)
+      {
+        for (int i = 0; i < 4; ++i)
+        {
+          const VertexHandle u = c->vertex(i);
+          if (!this->Tr.is_infinite(u) &&
+            !std::binary_search(this->OnBoundary.begin(), this->OnBoundary.end(), u))
+          {
+            this->Hidden.push_back(u->info());
+          }
+        }
+      }
+      std::sort(this->Hidden.begin(), this->Hidden.end());
+      this->Hidden.erase(std::unique(this->Hidden.begin(), this->Hidden.end()), this->Hidden.end());
+    }
     const VertexHandle v = this->Tr.insert_in_hole(site, this->Conflicts.begin(),
       this->Conflicts.end(), this->Boundary.front().first, this->Boundary.front().second);
     v->info() = this->NextId++;
@@ -299,6 +361,41 @@ public:
     return false;
   }
 
+  /// The worst bad facet still valid, left in the queue; false when none is left.
+  bool PeekWorst(FacetKey& key, RestrictedFacet& facet)
+  {
+    while (!this->Queue.empty())
+    {
+      const QueueEntry& top = this->Queue.top();
+      const auto found = this->Restricted.find(top.Key);
+      if (found != this->Restricted.end() && found->second.Stamp == top.Stamp && found->second.Priority > 0.0)
+      {
+        key = top.Key;
+        facet = found->second;
+        return true;
+      }
+      this->Queue.pop();
+    }
+    return false;
+  }
+
+  /// The restricted facets incident to a vertex.
+  void Around(VertexHandle v, std::vector<std::pair<FacetKey, const RestrictedFacet*>>& facets)
+  {
+    facets.clear();
+    this->Incident.clear();
+    this->Tr.finite_incident_facets(v, std::back_inserter(this->Incident));
+    for (const Facet& f : this->Incident)
+    {
+      const FacetKey key = this->Key(f.first, f.second);
+      const auto found = this->Restricted.find(key);
+      if (found != this->Restricted.end())
+      {
+        facets.emplace_back(key, &found->second);
+      }
+    }
+  }
+
   /// True while the facet popped with this stamp is still restricted and unchanged.
   bool IsUnchanged(const FacetKey& key, std::uint64_t stamp) const
   {
@@ -328,15 +425,21 @@ public:
     TriangleMesh Mesh;
     std::vector<double> BallRadius; ///< per triangle: its surface Delaunay ball
     PointList<3> BallCenter;
+    std::vector<std::uint32_t> Label;    ///< per triangle: the part of its ball center (labeled)
+    std::vector<std::uint32_t> VertexId; ///< per point: the vertex info
   };
-  RestrictedMesh Extract() const
+  /// keep (may be empty) selects the facets to extract.
+  RestrictedMesh Extract(const std::function<bool(const FacetKey&)>& keep = {}) const
   {
     RestrictedMesh result;
     std::vector<const typename decltype(this->Restricted)::value_type*> facets;
     facets.reserve(this->Restricted.size());
     for (const auto& entry : this->Restricted)
     {
-      facets.push_back(&entry);
+      if (!keep || keep(entry.first))
+      {
+        facets.push_back(&entry);
+      }
     }
     std::sort(facets.begin(), facets.end(), [](const auto* a, const auto* b) {
       return std::make_tuple(a->first[0]->info(), a->first[1]->info(), a->first[2]->info()) <
@@ -355,12 +458,24 @@ public:
         if (inserted.second)
         {
           result.Mesh.Points.push_back(ToVec(Kind::Bare(key[k]->point())));
+          result.VertexId.push_back(key[k]->info());
         }
         triangle[k] = inserted.first->second;
       }
       result.Mesh.Triangles.push_back(triangle);
       result.BallRadius.push_back(std::sqrt(std::max(0.0, facet.SquaredRadius)));
       result.BallCenter.push_back(facet.Center);
+      std::uint32_t label = 0;
+      double farthest = -std::numeric_limits<double>::infinity();
+      for (const auto& part : facet.Parts)
+      {
+        if (part.SquaredRadius > farthest)
+        {
+          farthest = part.SquaredRadius;
+          label = part.Label;
+        }
+      }
+      result.Label.push_back(label);
     }
     std::vector<std::uint32_t> component;
     OrientConsistently(result.Mesh.Triangles, component);
@@ -433,7 +548,13 @@ private:
     return key;
   }
 
-  void Unregister(const FacetKey& key) { this->Restricted.erase(key); }
+  void Unregister(const FacetKey& key)
+  {
+    if (this->Restricted.erase(key) > 0 && this->Observer)
+    {
+      this->Observer(key);
+    }
+  }
 
   void RegisterStar(VertexHandle v)
   {
@@ -566,14 +687,22 @@ private:
       return;
     }
     this->Hits.clear();
-    this->Oracle.Intersect(a, b, this->Hits);
+    if (this->Labeled)
+    {
+      this->Oracle.IntersectLabeled(a, b, this->Hits, this->HitLabels);
+    }
+    else
+    {
+      this->Oracle.Intersect(a, b, this->Hits);
+    }
     if (this->Hits.empty())
     {
       return;
     }
-    record.SquaredRadius = -1.0;
-    for (const Vec3& hit : this->Hits)
+    record.SquaredRadius = -std::numeric_limits<double>::infinity();
+    for (std::size_t h = 0; h < this->Hits.size(); ++h)
     {
+      const Vec3& hit = this->Hits[h];
       // Power distance to any vertex: the radius² of the ball orthogonal to the weighted
       // vertices (plain squared distance when unweighted).
       const double squaredRadius = (hit - record.Vertices[0]).squaredNorm() - Kind::Weight(s0);
@@ -582,10 +711,28 @@ private:
         record.SquaredRadius = squaredRadius;
         record.Center = hit;
       }
+      if (this->Labeled)
+      {
+        auto part = std::find_if(record.Parts.begin(), record.Parts.end(),
+          [&](const auto& p) { return p.Label == this->HitLabels[h]; });
+        if (part == record.Parts.end())
+        {
+          record.Parts.push_back({ this->HitLabels[h], hit, squaredRadius });
+        }
+        else if (squaredRadius > part->SquaredRadius)
+        {
+          part->Center = hit;
+          part->SquaredRadius = squaredRadius;
+        }
+      }
     }
     record.Priority = this->Bad(record);
     record.Stamp = ++this->Clock;
     this->Restricted[key] = record;
+    if (this->Observer)
+    {
+      this->Observer(key);
+    }
     if (record.Priority > 0.0)
     {
       this->Queue.push({ record.Priority, key, record.Stamp, Ids(key) });
@@ -604,6 +751,12 @@ private:
   std::vector<CellHandle> Conflicts;
   std::vector<CellHandle> Star;
   std::vector<Vec3> Hits;
+  std::vector<std::uint32_t> HitLabels;
+  std::vector<Facet> Incident;
+  std::vector<VertexHandle> OnBoundary;
+  std::vector<std::uint32_t> Hidden;
+  bool Labeled = false;
+  std::function<void(const FacetKey&)> Observer;
 };
 } // namespace rdt
 } // namespace faithful

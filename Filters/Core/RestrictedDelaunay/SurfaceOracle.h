@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -54,6 +55,17 @@ public:
   /// Appends to hits every point where the segment [a, b] crosses S, ordered from a to b.
   /// Both ends are already inside Bounds().
   virtual void Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const = 0;
+
+  /// Intersect, with the label of the part of S each crossing is on (DelPSC: the 2-face).
+  /// A crossing on the common boundary of two parts is reported once for each.
+  virtual void IntersectLabeled(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits,
+    std::vector<std::uint32_t>& labels) const
+  {
+    const std::size_t first = hits.size();
+    this->Intersect(a, b, hits);
+    labels.resize(first);
+    labels.resize(hits.size(), 0u);
+  }
 
   /// Unit normal of S at (or nearest to) p, pointing out of the bounded side.
   virtual Vec3 OutwardNormal(const Vec3& p) const = 0;

@@ -34,15 +34,20 @@ struct TriangleMeshOracle::Internals
 {
   std::vector<CgalTriangle> Triangles; ///< non-degenerate ones, oriented
   std::vector<Vec3> Normals;           ///< per entry of Triangles
+  std::vector<std::uint32_t> Labels;   ///< per entry of Triangles (empty: none given)
   Tree AabbTree;
   Box3 Box;
   double Deviation = 0.0;
   double TotalArea = 0.0;
 };
 
-TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh)
+TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint32_t> labels)
   : Self(std::make_unique<Internals>())
 {
+  if (!labels.empty() && labels.size() != mesh.Triangles.size())
+  {
+    throw InputError{ "the triangle labels must give one value per triangle" };
+  }
   if (mesh.Points.empty() || mesh.Triangles.empty())
   {
     throw InputError{ "the input mesh has no triangles" };
@@ -98,6 +103,10 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh)
     }
     s.Triangles.push_back(triangle);
     s.Normals.push_back(normals[t]);
+    if (!labels.empty())
+    {
+      s.Labels.push_back(labels[t]);
+    }
     s.TotalArea += std::sqrt(triangle.squared_area());
     for (std::uint32_t v : tri)
     {
@@ -162,35 +171,64 @@ double TriangleMeshOracle::SquaredDistance(const Vec3& p) const
 
 void TriangleMeshOracle::Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const
 {
+  std::vector<std::uint32_t> labels;
+  this->IntersectLabeled(a, b, hits, labels);
+}
+
+void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits,
+  std::vector<std::uint32_t>& labels) const
+{
   const K::Segment_3 segment(ToCgal(a), ToCgal(b));
+  const std::size_t first = hits.size();
+  labels.resize(first);
   if (segment.is_degenerate())
   {
     return; // one traversal, all_intersections: a do_intersect first would repeat it on hits
   }
   using Intersection = Tree::Intersection_and_primitive_id<K::Segment_3>::Type;
-  std::vector<Intersection> found;
+  thread_local std::vector<Intersection> found;
+  thread_local std::vector<std::pair<Vec3, std::uint32_t>> labeled;
+  found.clear();
+  labeled.clear();
   this->Self->AabbTree.all_intersections(segment, std::back_inserter(found));
-  const std::size_t first = hits.size();
+  const bool hasLabels = !this->Self->Labels.empty();
   for (const Intersection& intersection : found)
   {
+    const auto t = static_cast<std::size_t>(intersection.second - this->Self->Triangles.cbegin());
+    const std::uint32_t label = hasLabels ? this->Self->Labels[t] : 0u;
     if (const K::Point_3* p = boost::get<K::Point_3>(&intersection.first))
     {
-      hits.push_back(FromCgal(*p));
+      labeled.emplace_back(FromCgal(*p), label);
     }
     else if (const K::Segment_3* s = boost::get<K::Segment_3>(&intersection.first))
     {
-      hits.push_back(FromCgal(CGAL::midpoint(s->source(), s->target())));
+      labeled.emplace_back(FromCgal(CGAL::midpoint(s->source(), s->target())), label);
     }
   }
   // Ordered from a; a crossing through a mesh edge or vertex is reported by every triangle
-  // that has it, so merge what coincides.
-  std::sort(hits.begin() + first, hits.end(), [&](const Vec3& p, const Vec3& q) {
-    return (p - a).squaredNorm() < (q - a).squaredNorm();
+  // that has it, so merge what coincides (per label: an edge between two parts is on both).
+  std::sort(labeled.begin(), labeled.end(), [&](const auto& p, const auto& q) {
+    const double dp = (p.first - a).squaredNorm(), dq = (q.first - a).squaredNorm();
+    return dp != dq ? dp < dq : p.second < q.second;
   });
   const double tolerance = 1e-12 * this->Self->Box.Diagonal();
-  auto end = std::unique(hits.begin() + first, hits.end(),
-    [&](const Vec3& p, const Vec3& q) { return (p - q).norm() <= tolerance; });
-  hits.erase(end, hits.end());
+  for (std::size_t k = 0; k < labeled.size(); ++k)
+  {
+    bool duplicate = false;
+    for (std::size_t m = hits.size(); m-- > first;)
+    {
+      if ((hits[m] - labeled[k].first).norm() > tolerance)
+      {
+        break;
+      }
+      duplicate = duplicate || labels[m] == labeled[k].second;
+    }
+    if (!duplicate)
+    {
+      hits.push_back(labeled[k].first);
+      labels.push_back(labeled[k].second);
+    }
+  }
 }
 
 Vec3 TriangleMeshOracle::OutwardNormal(const Vec3& p) const

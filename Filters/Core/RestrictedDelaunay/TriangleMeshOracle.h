@@ -18,7 +18,8 @@ public:
   /// Throws InputError on an empty mesh, NaN/Inf coordinates or only degenerate triangles.
   /// Open, non-manifold or self-intersecting meshes are accepted (AnalyzeTopology and
   /// CountSelfIntersections tell).
-  explicit TriangleMeshOracle(TriangleMesh mesh);
+  /// labels: one per triangle (may be empty), reported by IntersectLabeled.
+  explicit TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint32_t> labels = {});
   ~TriangleMeshOracle() override;
 
   /// Largest angle between the normals of two triangles that share a vertex (radians):
@@ -29,6 +30,8 @@ public:
 
   Box3 Bounds() const override;
   void Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const override;
+  void IntersectLabeled(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits,
+    std::vector<std::uint32_t>& labels) const override;
   Vec3 OutwardNormal(const Vec3& p) const override;
   SurfaceSample Sample(double spacing) const override;
 

@@ -1,0 +1,940 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "DelPSC/DelPSCMesher.h"
+
+#include "DelPSC/Protection.h"
+#include "RestrictedDelaunay/RefinementEngine.h"
+#include "RestrictedDelaunay/TriangleMeshOracle.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <set>
+
+namespace faithful
+{
+namespace
+{
+using Engine = rdt::RefinementEngine<rdt::Regular>;
+using VertexHandle = Engine::VertexHandle;
+using FacetKey = Engine::FacetKey;
+using RestrictedFacet = Engine::RestrictedFacet;
+constexpr std::uint32_t NoBall = std::numeric_limits<std::uint32_t>::max();
+
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// What a vertex of the triangulation is: a box corner (outside D), or a point of a 0-, 1-
+/// or 2-face.
+struct VertexLabel
+{
+  std::int8_t Dimension = -1; ///< -1: one of the bounding points, not on D
+  std::uint32_t Face = 0;     ///< corner, curve or patch index
+  std::uint32_t Ball = NoBall;
+};
+
+/// The link of a vertex in a set of triangles around it (the edges opposite to it):
+/// a disk is one path (the vertex on its boundary) or one cycle (inside).
+struct LinkShape
+{
+  std::uint32_t Components = 0;
+  std::uint32_t Cycles = 0;
+  bool Simple = true; ///< no link vertex on more than two link edges
+  bool operator==(const LinkShape& other) const
+  {
+    return this->Components == other.Components && this->Cycles == other.Cycles && this->Simple == other.Simple;
+  }
+};
+
+LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
+{
+  thread_local std::vector<std::uint32_t> ids;
+  ids.clear();
+  for (const auto& [a, b] : edges)
+  {
+    ids.push_back(a);
+    ids.push_back(b);
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<std::uint32_t> degree(ids.size(), 0), parent(ids.size()), edgeCount(ids.size(), 0);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
+  auto index = [&](std::uint32_t id) {
+    return static_cast<std::uint32_t>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
+  };
+  for (const auto& [a, b] : edges)
+  {
+    const std::uint32_t i = index(a), j = index(b);
+    ++degree[i];
+    ++degree[j];
+    parent[find(i)] = find(j);
+  }
+  LinkShape shape;
+  std::vector<std::uint32_t> vertices(ids.size(), 0), ones(ids.size(), 0);
+  for (std::uint32_t i = 0; i < ids.size(); ++i)
+  {
+    shape.Simple = shape.Simple && degree[i] <= 2;
+    ++vertices[find(i)];
+    ones[find(i)] += degree[i] == 1 ? 1 : 0;
+  }
+  for (std::uint32_t i = 0; i < ids.size(); ++i)
+  {
+    if (vertices[i] > 0)
+    {
+      ++shape.Components;
+      shape.Cycles += ones[i] == 0 ? 1 : 0;
+    }
+  }
+  return shape;
+}
+
+/// The expected umbrella of a 0- or 1-face point in a 2-face it lies on, read off the input.
+struct Expected
+{
+  std::uint32_t Patch;
+  LinkShape Shape;
+};
+
+class Mesher
+{
+public:
+  Mesher(const TriangleMesh& mesh, const PiecewiseSmoothComplex& complex, const DelPSCParameters& parameters,
+    double lambda, const ProgressCallback& progress, DelPSCResult& result)
+    : Mesh(mesh)
+    , Complex(complex)
+    , Parameters(parameters)
+    , Lambda(lambda)
+    , Progress(progress)
+    , Result(result)
+    , Oracle(mesh, complex.PatchId)
+    , Protection(mesh, complex)
+    , Refinement(this->Oracle, [](const RestrictedFacet& f) { return f.SquaredRadius > 0.0 ? f.SquaredRadius : 0.0; })
+  {
+    this->ReadExpectedShapes();
+  }
+
+  void Run()
+  {
+    auto start = std::chrono::steady_clock::now();
+    this->Protection.Protect(this->Lambda, 1e-6);
+    this->Result.ProtectionSeconds = Seconds(start);
+    this->Result.ProtectionRefinements = this->Protection.RefineBallCalls();
+    start = std::chrono::steady_clock::now();
+    this->Refinement.SetLabeled(true);
+    this->Refinement.SetObserver([this](const FacetKey& key) {
+      for (const VertexHandle& v : key)
+      {
+        this->Dirty.insert(v->info());
+      }
+    });
+    this->InsertBoundingPoints();
+    for (std::uint32_t b = 0; b < this->Protection.Balls().size(); ++b)
+    {
+      if (this->Protection.Balls()[b].Alive)
+      {
+        ++this->Result.InitialBalls;
+        this->InsertBall(b);
+      }
+    }
+    this->Protection.TakeChanges();
+    this->InsertSeeds();
+    this->Mesh2Complex();
+    this->Result.MeshingSeconds = Seconds(start);
+    this->Collect();
+  }
+
+private:
+  // ---- what the complex looks like around its 0- and 1-faces ----
+  void ReadExpectedShapes()
+  {
+    const std::size_t corners = this->Complex.Corners.size();
+    this->CornerExpected.resize(corners);
+    this->CurveExpected.resize(this->Complex.Curves.size());
+    std::vector<std::vector<std::uint32_t>> around(this->Mesh.Points.size());
+    for (std::uint32_t t = 0; t < this->Mesh.Triangles.size(); ++t)
+    {
+      for (std::uint32_t v : this->Mesh.Triangles[t])
+      {
+        around[v].push_back(t);
+      }
+    }
+    for (std::size_t c = 0; c < corners; ++c)
+    {
+      const std::uint32_t v = this->Complex.Corners[c];
+      std::vector<std::uint32_t> patches;
+      for (std::uint32_t t : around[v])
+      {
+        patches.push_back(this->Complex.PatchId[t]);
+      }
+      std::sort(patches.begin(), patches.end());
+      patches.erase(std::unique(patches.begin(), patches.end()), patches.end());
+      for (std::uint32_t patch : patches)
+      {
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> link;
+        for (std::uint32_t t : around[v])
+        {
+          if (this->Complex.PatchId[t] == patch)
+          {
+            const Triangle& tri = this->Mesh.Triangles[t];
+            const int k = tri[0] == v ? 0 : tri[1] == v ? 1 : 2;
+            link.emplace_back(tri[(k + 1) % 3], tri[(k + 2) % 3]);
+          }
+        }
+        this->CornerExpected[c].push_back({ patch, AnalyzeLink(link) });
+      }
+    }
+    for (std::size_t k = 0; k < this->Complex.Curves.size(); ++k)
+    {
+      // One edge tells: σ on one side of the curve (a path) or on both (a cycle).
+      const auto& vertices = this->Complex.Curves[k].Vertices;
+      const std::uint32_t a = vertices[0], b = vertices[1];
+      std::vector<std::uint32_t> patches;
+      for (std::uint32_t t : around[a])
+      {
+        const Triangle& tri = this->Mesh.Triangles[t];
+        if (tri[0] == b || tri[1] == b || tri[2] == b)
+        {
+          patches.push_back(this->Complex.PatchId[t]);
+        }
+      }
+      std::sort(patches.begin(), patches.end());
+      for (std::size_t i = 0; i < patches.size();)
+      {
+        std::size_t j = i;
+        while (j < patches.size() && patches[j] == patches[i])
+        {
+          ++j;
+        }
+        const auto count = static_cast<std::uint32_t>(j - i);
+        LinkShape shape;
+        shape.Components = count == 2 ? 1 : count;
+        shape.Cycles = count == 2 ? 1 : 0;
+        this->CurveExpected[k].push_back({ patches[i], shape });
+        i = j;
+      }
+    }
+  }
+
+  /// The 2-faces a vertex lies on, with the umbrella expected in each.
+  void ExpectedAt(const VertexLabel& label, std::vector<Expected>& out) const
+  {
+    out.clear();
+    if (label.Dimension == 2)
+    {
+      LinkShape disk;
+      disk.Components = 1;
+      disk.Cycles = 1;
+      out.push_back({ label.Face, disk });
+    }
+    else if (label.Dimension == 1)
+    {
+      out = this->CurveExpected[label.Face];
+    }
+    else if (label.Dimension == 0)
+    {
+      out = this->CornerExpected[label.Face];
+    }
+  }
+
+  bool InPatch(const VertexLabel& label, std::uint32_t patch) const
+  {
+    if (label.Dimension == 2)
+    {
+      return label.Face == patch;
+    }
+    const std::vector<Expected>* list = label.Dimension == 1 ? &this->CurveExpected[label.Face]
+      : label.Dimension == 0                                 ? &this->CornerExpected[label.Face]
+                                                             : nullptr;
+    if (list == nullptr)
+    {
+      return false;
+    }
+    for (const Expected& e : *list)
+    {
+      if (e.Patch == patch)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // ---- vertices ----
+  void Register(VertexHandle v, const VertexLabel& label)
+  {
+    const std::uint32_t id = v->info();
+    if (id >= this->Labels.size())
+    {
+      this->Labels.resize(id + 1);
+      this->Handles.resize(id + 1);
+    }
+    this->Labels[id] = label;
+    this->Handles[id] = v;
+    this->Dirty.insert(id);
+    this->ForgetHidden();
+  }
+
+  void ForgetHidden()
+  {
+    for (std::uint32_t id : this->Refinement.LastHidden())
+    {
+      this->Handles[id] = VertexHandle();
+      if (this->Labels[id].Ball != NoBall)
+      {
+        this->BallVertex[this->Labels[id].Ball] = VertexHandle();
+        this->HiddenBalls.insert(this->Labels[id].Ball);
+      }
+    }
+  }
+
+  void InsertBoundingPoints()
+  {
+    // Eight points far outside the model make the triangulation 3D from the start (the balls
+    // of a flat model are coplanar) and every dual edge near D finite.
+    const Box3 box = this->Oracle.Bounds();
+    const Vec3 middle = 0.5 * (box.Low + box.High);
+    const Vec3 half = 0.5 * (box.High - box.Low) + Vec3::Constant(box.Diagonal());
+    std::vector<Engine::Site> corners;
+    for (int k = 0; k < 8; ++k)
+    {
+      const Vec3 sign((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+      corners.push_back(rdt::Regular::MakeSite(middle + sign.cwiseProduct(half), 0.0));
+    }
+    this->Refinement.InsertInitial(corners);
+    this->Labels.resize(8);
+    this->Handles.resize(8);
+    for (auto v = this->Refinement.GetTriangulation().finite_vertices_begin();
+         v != this->Refinement.GetTriangulation().finite_vertices_end(); ++v)
+    {
+      this->Handles[v->info()] = v;
+    }
+    this->BallVertex.resize(this->Protection.Balls().size());
+  }
+
+  bool InsertBall(std::uint32_t b)
+  {
+    const ProtectingBall& ball = this->Protection.Balls()[b];
+    if (b >= this->BallVertex.size())
+    {
+      this->BallVertex.resize(b + 1);
+    }
+    const VertexHandle v = this->Refinement.Insert(rdt::Regular::MakeSite(ball.Center, ball.Radius * ball.Radius));
+    if (v == VertexHandle())
+    {
+      this->HiddenBalls.insert(b);
+      return false;
+    }
+    this->HiddenBalls.erase(b);
+    this->BallVertex[b] = v;
+    VertexLabel label;
+    label.Dimension = ball.Corner >= 0 ? 0 : 1;
+    label.Face = ball.Corner >= 0 ? static_cast<std::uint32_t>(ball.Corner) : ball.Curve;
+    label.Ball = b;
+    this->Register(v, label);
+    return true;
+  }
+
+  bool InsertSurfacePoint(const Vec3& x, std::uint32_t patch, Engine::CellHandle hint)
+  {
+    const VertexHandle v = this->Refinement.Insert(rdt::Regular::MakeSite(x, 0.0), hint);
+    if (v == VertexHandle())
+    {
+      return false;
+    }
+    VertexLabel label;
+    label.Dimension = 2;
+    label.Face = patch;
+    this->Register(v, label);
+    return true;
+  }
+
+  /// Step 2(a)'s other branch: RefineBall(b) (then Separate), and the weighted points updated.
+  bool RefineBall(std::uint32_t b)
+  {
+    if (!this->Protection.Refine(b))
+    {
+      return false;
+    }
+    ++this->Result.BallRefinements;
+    const CurveProtection::Changes changes = this->Protection.TakeChanges();
+    for (std::uint32_t removed : changes.Removed)
+    {
+      if (removed < this->BallVertex.size() && this->BallVertex[removed] != VertexHandle())
+      {
+        const VertexHandle v = this->BallVertex[removed];
+        this->Handles[v->info()] = VertexHandle();
+        this->Dirty.insert(v->info());
+        this->BallVertex[removed] = VertexHandle();
+        this->Refinement.Remove(v);
+      }
+      this->HiddenBalls.erase(removed);
+    }
+    for (std::uint32_t added : changes.Added)
+    {
+      if (this->Protection.Balls()[added].Alive)
+      {
+        this->InsertBall(added);
+      }
+    }
+    // A removed ball may have been hiding another one.
+    const std::vector<std::uint32_t> hidden(this->HiddenBalls.begin(), this->HiddenBalls.end());
+    for (std::uint32_t h : hidden)
+    {
+      if (this->Protection.Balls()[h].Alive && this->BallVertex[h] == VertexHandle())
+      {
+        this->InsertBall(h);
+      }
+    }
+    return true;
+  }
+
+  void InsertSeeds()
+  {
+    // 2-faces without a boundary curve (closed smooth components) get a few points: the
+    // paper assumes every element has a boundary, from which refinement starts.
+    std::vector<char> bounded(this->Complex.NumberOfPatches, 0);
+    for (const auto& list : this->CurveExpected)
+    {
+      for (const Expected& e : list)
+      {
+        bounded[e.Patch] = 1;
+      }
+    }
+    std::vector<std::vector<std::uint32_t>> vertices(this->Complex.NumberOfPatches);
+    for (std::uint32_t t = 0; t < this->Mesh.Triangles.size(); ++t)
+    {
+      if (!bounded[this->Complex.PatchId[t]])
+      {
+        for (std::uint32_t v : this->Mesh.Triangles[t])
+        {
+          vertices[this->Complex.PatchId[t]].push_back(v);
+        }
+      }
+    }
+    for (std::uint32_t patch = 0; patch < this->Complex.NumberOfPatches; ++patch)
+    {
+      auto& list = vertices[patch];
+      if (list.empty())
+      {
+        continue;
+      }
+      std::sort(list.begin(), list.end());
+      list.erase(std::unique(list.begin(), list.end()), list.end());
+      // Farthest-point picks, starting from the vertex farthest from the first one.
+      std::vector<double> distance(list.size(), std::numeric_limits<double>::infinity());
+      std::uint32_t pick = 0;
+      for (int seed = 0; seed < 9; ++seed)
+      {
+        const Vec3 p = this->Mesh.Points[list[pick]];
+        if (seed > 0 && this->InsertSurfacePoint(p, patch, Engine::CellHandle()))
+        {
+          ++this->Result.SeedPoints;
+        }
+        for (std::size_t k = 0; k < list.size(); ++k)
+        {
+          distance[k] = std::min(distance[k], (this->Mesh.Points[list[k]] - p).squaredNorm());
+        }
+        pick = static_cast<std::uint32_t>(std::max_element(distance.begin(), distance.end()) - distance.begin());
+      }
+    }
+  }
+
+  // ---- the disk condition ----
+  enum class Violation
+  {
+    None,
+    Disk,       ///< D1 or D2
+    Separation, ///< D3 or D4
+  };
+
+  Violation Check(std::uint32_t id, FacetKey* offending = nullptr, std::uint32_t* offendingPatch = nullptr)
+  {
+    const VertexLabel& label = this->Labels[id];
+    const VertexHandle v = this->Handles[id];
+    if (label.Dimension < 0 || v == VertexHandle())
+    {
+      return Violation::None;
+    }
+    this->Refinement.Around(v, this->Umbrella);
+    this->ExpectedAt(label, this->ExpectedHere);
+    Violation found = Violation::None;
+    double worst = -std::numeric_limits<double>::infinity();
+    for (const Expected& expected : this->ExpectedHere)
+    {
+      this->Link.clear();
+      for (const auto& [key, facet] : this->Umbrella)
+      {
+        if (!facet->OnPart(expected.Patch))
+        {
+          continue;
+        }
+        std::array<std::uint32_t, 2> others{};
+        int n = 0;
+        for (const VertexHandle& u : key)
+        {
+          if (u != v)
+          {
+            others[n++] = u->info();
+          }
+        }
+        this->Link.emplace_back(others[0], others[1]);
+      }
+      if (!(AnalyzeLink(this->Link) == expected.Shape) || this->Link.empty())
+      {
+        return Violation::Disk;
+      }
+      // D3 and D4: the offending triangle of largest size, for step 2(b).
+      for (const auto& [key, facet] : this->Umbrella)
+      {
+        if (!facet->OnPart(expected.Patch))
+        {
+          continue;
+        }
+        bool bad = false;
+        for (const VertexHandle& u : key)
+        {
+          if (u == v)
+          {
+            continue;
+          }
+          const VertexLabel& other = this->Labels[u->info()];
+          if (!this->InPatch(other, expected.Patch))
+          {
+            bad = true; // D4
+          }
+          else if (label.Ball != NoBall && other.Ball != NoBall &&
+            this->Protection.ShareCurve(label.Ball, other.Ball) &&
+            !this->Protection.Adjacent(label.Ball, other.Ball))
+          {
+            bad = true; // D3, practical: non-adjacent points of a common curve
+          }
+        }
+        if (bad)
+        {
+          found = Violation::Separation;
+          if (facet->SquaredRadius > worst)
+          {
+            worst = facet->SquaredRadius;
+            if (offending != nullptr)
+            {
+              *offending = key;
+              *offendingPatch = expected.Patch;
+            }
+          }
+        }
+      }
+    }
+    return found;
+  }
+
+  void ProcessDirty()
+  {
+    for (std::uint32_t id : this->Dirty)
+    {
+      this->DiskBad.erase(id);
+      this->SeparationBad.erase(id);
+      if (id >= this->Handles.size() || this->Handles[id] == VertexHandle())
+      {
+        continue;
+      }
+      switch (this->Check(id))
+      {
+        case Violation::Disk:
+          this->DiskBad.insert(id);
+          break;
+        case Violation::Separation:
+          this->SeparationBad.insert(id);
+          break;
+        case Violation::None:
+          break;
+      }
+    }
+    this->Dirty.clear();
+  }
+
+  /// The label (2-face) of the farthest crossing of a facet's dual edge.
+  static std::uint32_t FarthestPart(const RestrictedFacet& facet)
+  {
+    std::uint32_t label = 0;
+    double farthest = -std::numeric_limits<double>::infinity();
+    for (const auto& part : facet.Parts)
+    {
+      if (part.SquaredRadius > farthest)
+      {
+        farthest = part.SquaredRadius;
+        label = part.Label;
+      }
+    }
+    return label;
+  }
+
+  std::uint32_t LargestBall() const
+  {
+    std::uint32_t largest = NoBall;
+    const auto& balls = this->Protection.Balls();
+    for (std::uint32_t b = 0; b < balls.size(); ++b)
+    {
+      if (balls[b].Alive && (largest == NoBall || balls[b].Radius > balls[largest].Radius))
+      {
+        largest = b;
+      }
+    }
+    return largest;
+  }
+
+  /// Step 2(a): the larger of the largest size(t, σ) and the largest ball is refined.
+  bool ResolveDisk(std::uint32_t id)
+  {
+    const VertexHandle v = this->Handles[id];
+    this->Refinement.Around(v, this->Umbrella);
+    const auto& balls = this->Protection.Balls();
+    double d1 = -std::numeric_limits<double>::infinity();
+    RestrictedFacet worst;
+    bool haveFacet = false;
+    std::uint32_t ball = this->Labels[id].Ball;
+    // An empty umbrella (a ball no restricted triangle reaches yet) says nothing about the
+    // ball's size: the global maxima decide, as in the paper.
+    const bool global = this->Parameters.GlobalDiskRefinement || this->Umbrella.empty();
+    if (global)
+    {
+      FacetKey key;
+      haveFacet = this->Refinement.PeekWorst(key, worst);
+      d1 = haveFacet ? worst.SquaredRadius : d1;
+      ball = this->LargestBall();
+    }
+    else
+    {
+      for (const auto& [key, facet] : this->Umbrella)
+      {
+        if (facet->SquaredRadius > d1)
+        {
+          d1 = facet->SquaredRadius;
+          worst = *facet;
+          haveFacet = true;
+        }
+        for (const VertexHandle& u : key)
+        {
+          const std::uint32_t b = this->Labels[u->info()].Ball;
+          if (b != NoBall && (ball == NoBall || balls[b].Radius > balls[ball].Radius))
+          {
+            ball = b;
+          }
+        }
+      }
+    }
+    const double d2 = ball == NoBall ? -std::numeric_limits<double>::infinity() : balls[ball].Radius * balls[ball].Radius;
+    if (haveFacet && d1 > d2 && d1 > 0.0 &&
+      this->InsertSurfacePoint(worst.Center, FarthestPart(worst), v->cell()))
+    {
+      ++this->Result.DiskInsertions;
+      return true;
+    }
+    return ball != NoBall && this->RefineBall(ball);
+  }
+
+  /// Step 2(b): insert the point realising size(t, σ) of the offending triangle.
+  bool ResolveSeparation(std::uint32_t id)
+  {
+    FacetKey key;
+    std::uint32_t patch = 0;
+    if (this->Check(id, &key, &patch) != Violation::Separation)
+    {
+      return false;
+    }
+    const auto& restricted = this->Refinement.GetRestricted();
+    const auto found = restricted.find(key);
+    if (found == restricted.end())
+    {
+      return false;
+    }
+    for (const auto& part : found->second.Parts)
+    {
+      if (part.Label == patch && part.SquaredRadius > 0.0 &&
+        this->InsertSurfacePoint(part.Center, patch, this->Refinement.Hint(key)))
+      {
+        ++this->Result.SeparationInsertions;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void Mesh2Complex()
+  {
+    const double area = this->Oracle.Area();
+    const double expected = std::max(1.0, 2.0 * area / (this->Lambda * this->Lambda));
+    const std::size_t iterationLimit = 20 * this->Parameters.MaxNumberOfPoints + 1000;
+    std::set<std::uint32_t> stuck;
+    for (std::size_t iteration = 0; iteration < iterationLimit; ++iteration)
+    {
+      this->ProcessDirty();
+      if ((iteration & 255) == 0 && this->Progress)
+      {
+        const double vertices = static_cast<double>(this->Refinement.GetTriangulation().number_of_vertices());
+        if (!this->Progress(std::min(0.95, 0.05 + 0.9 * vertices / expected)))
+        {
+          throw Aborted{};
+        }
+      }
+      if (this->Refinement.GetTriangulation().number_of_vertices() >= this->Parameters.MaxNumberOfPoints)
+      {
+        this->Result.PointCapReached = true;
+        this->Result.Warnings.push_back("the point cap (" + std::to_string(this->Parameters.MaxNumberOfPoints) +
+          ") was reached before the disk condition and the size bound held; the mesh is what was built");
+        return;
+      }
+      if (!this->DiskBad.empty())
+      {
+        const std::uint32_t p = *this->DiskBad.begin();
+        this->DiskBad.erase(this->DiskBad.begin());
+        if (!this->ResolveDisk(p))
+        {
+          stuck.insert(p);
+        }
+        continue;
+      }
+      if (!this->SeparationBad.empty())
+      {
+        const std::uint32_t p = *this->SeparationBad.begin();
+        this->SeparationBad.erase(this->SeparationBad.begin());
+        if (!this->ResolveSeparation(p))
+        {
+          stuck.insert(p);
+        }
+        continue;
+      }
+      // Step 2(c).
+      FacetKey key;
+      RestrictedFacet facet;
+      if (!this->Refinement.PeekWorst(key, facet) || facet.SquaredRadius <= this->Lambda * this->Lambda)
+      {
+        return;
+      }
+      if (this->InsertSurfacePoint(facet.Center, FarthestPart(facet), this->Refinement.Hint(key)))
+      {
+        ++this->Result.SizeInsertions;
+      }
+      else
+      {
+        this->Refinement.PopWorst(key, facet);
+        this->Refinement.Accept(key);
+        ++this->Result.UnrefinableFacets;
+      }
+    }
+    this->Result.Warnings.push_back("the refinement stopped at its iteration bound");
+  }
+
+  void Collect()
+  {
+    const auto extracted = this->Refinement.Extract([this](const FacetKey& key) {
+      for (const VertexHandle& u : key)
+      {
+        if (this->Labels[u->info()].Dimension < 0)
+        {
+          return false;
+        }
+      }
+      return true;
+    });
+    DelPSCResult& r = this->Result;
+    r.Mesh = extracted.Mesh;
+    r.PatchId = extracted.Label;
+    for (std::uint32_t id : extracted.VertexId)
+    {
+      r.VertexDimension.push_back(this->Labels[id].Dimension);
+      r.VertexFace.push_back(this->Labels[id].Face);
+    }
+    // The disk condition at the end, over every vertex.
+    for (std::uint32_t id = 0; id < this->Handles.size(); ++id)
+    {
+      if (this->Handles[id] != VertexHandle() && this->Check(id) != Violation::None)
+      {
+        ++r.DiskViolations;
+      }
+    }
+    const auto& balls = this->Protection.Balls();
+    std::vector<std::uint32_t> index(balls.size(), NoBall);
+    for (std::uint32_t b = 0; b < balls.size(); ++b)
+    {
+      if (balls[b].Alive)
+      {
+        index[b] = static_cast<std::uint32_t>(r.BallCenters.size());
+        r.BallCenters.push_back(balls[b].Center);
+        r.BallRadius.push_back(balls[b].Radius);
+        r.BallDimension.push_back(balls[b].Corner >= 0 ? 0 : 1);
+        r.BallFace.push_back(balls[b].Corner >= 0 ? static_cast<std::uint32_t>(balls[b].Corner) : balls[b].Curve);
+      }
+    }
+    for (std::uint32_t c = 0; c < this->Protection.NumberOfCurves(); ++c)
+    {
+      std::vector<std::uint32_t> chain;
+      for (std::uint32_t b : this->Protection.Chain(c))
+      {
+        chain.push_back(index[b]);
+      }
+      r.Curves.push_back(std::move(chain));
+    }
+    r.UnseparatedBalls = this->Protection.Unseparated();
+  }
+
+  const TriangleMesh& Mesh;
+  const PiecewiseSmoothComplex& Complex;
+  const DelPSCParameters& Parameters;
+  const double Lambda;
+  const ProgressCallback& Progress;
+  DelPSCResult& Result;
+  TriangleMeshOracle Oracle;
+  CurveProtection Protection;
+  Engine Refinement;
+
+  std::vector<std::vector<Expected>> CornerExpected, CurveExpected;
+  std::vector<VertexLabel> Labels;      ///< by vertex info
+  std::vector<VertexHandle> Handles;    ///< by vertex info; null once removed or hidden
+  std::vector<VertexHandle> BallVertex; ///< by ball
+  std::set<std::uint32_t> HiddenBalls;
+  std::set<std::uint32_t> Dirty, DiskBad, SeparationBad;
+  std::vector<std::pair<FacetKey, const RestrictedFacet*>> Umbrella;
+  std::vector<Expected> ExpectedHere;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> Link;
+};
+
+double DefaultLambda(const Box3& box)
+{
+  Vec3 size = box.High - box.Low;
+  std::sort(size.data(), size.data() + 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    if (size[k] >= 0.01 * size[2])
+    {
+      return 0.05 * size[k];
+    }
+  }
+  return 0.05 * size[2];
+}
+} // namespace
+
+DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::vector<std::uint32_t>& patchIds,
+  const DelPSCParameters& parameters, const ProgressCallback& progress)
+{
+  if (input.Triangles.empty())
+  {
+    throw InputError{ "the input has no triangles" };
+  }
+  if (!(parameters.Lambda >= 0.0) || !std::isfinite(parameters.Lambda))
+  {
+    throw InputError{ "lambda must be a finite length >= 0 (0 = automatic)" };
+  }
+  Box3 box;
+  for (const Vec3& p : input.Points)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the input mesh has NaN or infinite coordinates" };
+    }
+    box.Add(p);
+  }
+  const double diagonal = box.Diagonal();
+  if (!(diagonal > 0.0))
+  {
+    throw InputError{ "the input mesh has no extent (all points coincide)" };
+  }
+  // Normalised to the unit diagonal at the origin: every tolerance below is relative, and
+  // the output is invariant under translation and scaling to the last bit the data allow.
+  const Vec3 middle = 0.5 * (box.Low + box.High);
+  const double scale = 1.0 / diagonal;
+  TriangleMesh mesh;
+  mesh.Points.reserve(input.Points.size());
+  for (const Vec3& p : input.Points)
+  {
+    mesh.Points.push_back((p - middle) * scale);
+  }
+  // Triangles with a repeated vertex are no triangles; zero-area ones with three distinct
+  // vertices stay (the oracle skips them, the complex keeps its edges).
+  if (!patchIds.empty() && patchIds.size() != input.Triangles.size())
+  {
+    throw InputError{ "the patch ids must give one value per triangle" };
+  }
+  std::vector<std::uint32_t> keptPatchIds;
+  for (std::size_t t = 0; t < input.Triangles.size(); ++t)
+  {
+    const Triangle& tri = input.Triangles[t];
+    if (tri[0] >= input.Points.size() || tri[1] >= input.Points.size() || tri[2] >= input.Points.size())
+    {
+      throw InputError{ "a triangle refers to a point that does not exist" };
+    }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+    {
+      continue;
+    }
+    mesh.Triangles.push_back(tri);
+    if (!patchIds.empty())
+    {
+      keptPatchIds.push_back(patchIds[t]);
+    }
+  }
+  if (mesh.Triangles.empty())
+  {
+    throw InputError{ "every triangle of the input repeats a vertex" };
+  }
+  DelPSCResult result;
+  if (input.Triangles.size() != mesh.Triangles.size())
+  {
+    result.Warnings.push_back(std::to_string(input.Triangles.size() - mesh.Triangles.size()) +
+      " triangles with a repeated vertex were skipped");
+  }
+  result.Complex = ExtractPiecewiseSmoothComplex(mesh, parameters.FeatureAngle, keptPatchIds);
+  Box3 unit;
+  for (const Vec3& p : mesh.Points)
+  {
+    unit.Add(p);
+  }
+  const double lambda = parameters.Lambda > 0.0 ? parameters.Lambda * scale : DefaultLambda(unit);
+  if (lambda < 1e-4)
+  {
+    throw InputError{ "lambda is below 1e-4 of the bounding-box diagonal: the point cap would be reached long "
+                      "before; choose a larger lambda" };
+  }
+  result.Lambda = lambda / scale;
+  Mesher mesher(mesh, result.Complex, parameters, lambda, progress, result);
+  mesher.Run();
+  for (Vec3& p : result.Mesh.Points)
+  {
+    p = p / scale + middle;
+  }
+  for (Vec3& p : result.BallCenters)
+  {
+    p = p / scale + middle;
+  }
+  for (double& r : result.BallRadius)
+  {
+    r /= scale;
+  }
+  result.Normals = VertexNormals(result.Mesh);
+  result.Topology = AnalyzeTopology(result.Mesh.Triangles);
+  if (result.DiskViolations > 0)
+  {
+    result.Warnings.push_back(std::to_string(result.DiskViolations) +
+      " vertices fail the disk condition: the mesh may not be a manifold there");
+  }
+  if (result.UnseparatedBalls > 0)
+  {
+    result.Warnings.push_back(std::to_string(result.UnseparatedBalls) +
+      " protecting balls could not be separated (feature curves touch away from a corner?)");
+  }
+  if (progress && !progress(1.0))
+  {
+    throw Aborted{};
+  }
+  return result;
+}
+} // namespace faithful
