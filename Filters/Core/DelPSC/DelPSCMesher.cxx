@@ -11,6 +11,8 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <cstdio>
+#include <cstdlib>
 
 namespace faithful
 {
@@ -457,7 +459,15 @@ private:
     Separation, ///< D3 or D4
   };
 
-  Violation Check(std::uint32_t id, FacetKey* offending = nullptr, std::uint32_t* offendingPatch = nullptr)
+  /// The triangle step 2(b) refines: the largest one that breaks D3 or D4.
+  struct Offence
+  {
+    FacetKey Key;
+    std::uint32_t Patch = 0;
+    bool Separation = false; ///< D3 (two non-adjacent points of a curve joined)
+  };
+
+  Violation Check(std::uint32_t id, Offence* offence = nullptr)
   {
     const VertexLabel& label = this->Labels[id];
     const VertexHandle v = this->Handles[id];
@@ -500,7 +510,7 @@ private:
         {
           continue;
         }
-        bool bad = false;
+        bool d3 = false, d4 = false;
         for (const VertexHandle& u : key)
         {
           if (u == v)
@@ -510,25 +520,26 @@ private:
           const VertexLabel& other = this->Labels[u->info()];
           if (!this->InPatch(other, expected.Patch))
           {
-            bad = true; // D4
+            d4 = true;
           }
           else if (label.Ball != NoBall && other.Ball != NoBall &&
             this->Protection.ShareCurve(label.Ball, other.Ball) &&
             !this->Protection.Adjacent(label.Ball, other.Ball))
           {
-            bad = true; // D3, practical: non-adjacent points of a common curve
+            d3 = true; // the practical D3: non-adjacent points of a common curve
           }
         }
-        if (bad)
+        if (d3 || d4)
         {
           found = Violation::Separation;
           if (facet->SquaredRadius > worst)
           {
             worst = facet->SquaredRadius;
-            if (offending != nullptr)
+            if (offence != nullptr)
             {
-              *offending = key;
-              *offendingPatch = expected.Patch;
+              offence->Key = key;
+              offence->Patch = expected.Patch;
+              offence->Separation = d3;
             }
           }
         }
@@ -642,31 +653,52 @@ private:
     return ball != NoBall && this->RefineBall(ball);
   }
 
-  /// Step 2(b): insert the point realising size(t, σ) of the offending triangle.
+  /// Step 2(b): insert the point realising size(t, σ) of the offending triangle. When the
+  /// triangle joins non-adjacent balls of a curve (D3) and is no larger than the largest of
+  /// them, that ball is refined instead: the balls then intersect where the triangle's dual
+  /// edge crosses σ (its size can be ≤ 0, no point can be inserted there) and only smaller
+  /// balls separate them (Lemma 3); inserting would chase that crossing with ever smaller
+  /// triangles (seen on the helmet: sizes down to 1e-10 of λ).
   bool ResolveSeparation(std::uint32_t id)
   {
-    FacetKey key;
-    std::uint32_t patch = 0;
-    if (this->Check(id, &key, &patch) != Violation::Separation)
+    Offence offence;
+    if (this->Check(id, &offence) != Violation::Separation)
     {
       return false;
     }
     const auto& restricted = this->Refinement.GetRestricted();
-    const auto found = restricted.find(key);
+    const auto found = restricted.find(offence.Key);
     if (found == restricted.end())
     {
       return false;
     }
-    for (const auto& part : found->second.Parts)
+    const RestrictedFacet& facet = found->second;
+    const auto& balls = this->Protection.Balls();
+    std::uint32_t ball = NoBall;
+    for (const VertexHandle& u : offence.Key)
     {
-      if (part.Label == patch && part.SquaredRadius > 0.0 &&
-        this->InsertSurfacePoint(part.Center, patch, this->Refinement.Hint(key)))
+      const std::uint32_t b = this->Labels[u->info()].Ball;
+      if (b != NoBall && (ball == NoBall || balls[b].Radius > balls[ball].Radius))
+      {
+        ball = b;
+      }
+    }
+    for (const auto& part : facet.Parts)
+    {
+      if (part.Label != offence.Patch)
+      {
+        continue;
+      }
+      const bool ballFirst = offence.Separation && ball != NoBall &&
+        !(part.SquaredRadius > balls[ball].Radius * balls[ball].Radius);
+      if (!ballFirst && part.SquaredRadius > 0.0 &&
+        this->InsertSurfacePoint(part.Center, offence.Patch, this->Refinement.Hint(offence.Key)))
       {
         ++this->Result.SeparationInsertions;
         return true;
       }
     }
-    return false;
+    return ball != NoBall && this->RefineBall(ball);
   }
 
   void Mesh2Complex()
@@ -759,6 +791,8 @@ private:
     {
       if (this->Handles[id] != VertexHandle() && this->Check(id) != Violation::None)
       {
+        if (getenv("DBG")) { auto vv=this->Check(id); this->Refinement.Around(this->Handles[id], this->Umbrella); fprintf(stderr, "viol id %u dim %d face %u type %d umb %zu\n", id, this->Labels[id].Dimension, this->Labels[id].Face, (int)vv, this->Umbrella.size());
+          for (auto& [k,f] : this->Umbrella) { fprintf(stderr, "   f %u %u %u r2 %g parts", k[0]->info(), k[1]->info(), k[2]->info(), f->SquaredRadius); for (auto&p:f->Parts) fprintf(stderr," %u:%g", p.Label, p.SquaredRadius); fprintf(stderr, " dims %d %d %d\n", this->Labels[k[0]->info()].Dimension, this->Labels[k[1]->info()].Dimension, this->Labels[k[2]->info()].Dimension);} }
         ++r.DiskViolations;
       }
     }
