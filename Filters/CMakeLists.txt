@@ -1,8 +1,12 @@
 # The VTK module Faithful::Filters: thin adapters between vtkPolyData and the cores.
 set(classes
+  vtkDelPSCMesher
   vtkLipschitzChewMesher
   vtkNoisyCurveReconstruction)
 
 vtk_module_add_module(Faithful::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  # Shared by the mesh-input filters; neither wrapped nor installed.
+  SOURCES vtkFaithfulMeshConversion.cxx
+  PRIVATE_HEADERS vtkFaithfulMeshConversion.h)
 vtk_module_link(Faithful::Filters PRIVATE Faithful::Core)

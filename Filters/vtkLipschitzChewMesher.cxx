@@ -14,9 +14,9 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
-#include "vtkTriangleFilter.h"
 
 #include "LipschitzMesher/ChewMesher.h"
+#include "vtkFaithfulMeshConversion.h"
 
 #include <cmath>
 #include <limits>
@@ -26,15 +26,7 @@ vtkCxxSetObjectMacro(vtkLipschitzChewMesher, ImplicitFunction, vtkImplicitFuncti
 
 namespace
 {
-void AddFieldValue(vtkPolyData* output, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(1);
-  array->SetValue(0, value);
-  output->GetFieldData()->AddArray(array);
-}
-
+using faithful::vtk::AddFieldValue;
 constexpr double Degrees = 180.0 / 3.14159265358979323846;
 } // namespace
 
@@ -126,42 +118,16 @@ int vtkLipschitzChewMesher::RequestData(
                       "implicit function with SetImplicitFunction and SetBounds.");
         return 1;
       }
-      if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
-      {
-        vtkErrorMacro("The input has no polygons or triangle strips: it is not a surface mesh.");
-        return 1;
-      }
       if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
       {
         vtkWarningMacro("The input's vertices and lines are ignored; only its polygons are the surface.");
       }
-      // Polygons and strips become triangles; vertices and lines are dropped.
-      vtkNew<vtkPolyData> surfaceOnly;
-      surfaceOnly->SetPoints(input->GetPoints());
-      surfaceOnly->SetPolys(input->GetPolys());
-      surfaceOnly->SetStrips(input->GetStrips());
-      vtkNew<vtkTriangleFilter> triangulate;
-      triangulate->SetInputData(surfaceOnly);
-      triangulate->PassVertsOff();
-      triangulate->PassLinesOff();
-      triangulate->Update();
-      vtkPolyData* triangles = triangulate->GetOutput();
       faithful::TriangleMesh mesh;
-      mesh.Points.resize(triangles->GetNumberOfPoints());
-      for (vtkIdType i = 0; i < triangles->GetNumberOfPoints(); ++i)
+      const std::string problem = faithful::vtk::ToTriangleMesh(input, mesh);
+      if (!problem.empty())
       {
-        triangles->GetPoint(i, mesh.Points[i].data());
-      }
-      const vtkIdType* ids = nullptr;
-      vtkIdType count = 0;
-      vtkCellArray* polys = triangles->GetPolys();
-      for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-      {
-        if (count == 3)
-        {
-          mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]),
-            static_cast<std::uint32_t>(ids[1]), static_cast<std::uint32_t>(ids[2]) });
-        }
+        vtkErrorMacro("Nothing to mesh: " << problem << ".");
+        return 1;
       }
       result = faithful::MeshTriangleSurface(mesh, parameters, progress);
     }

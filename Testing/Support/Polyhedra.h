@@ -53,4 +53,67 @@ inline TriangleMesh Cylinder(std::uint32_t around, std::uint32_t rings)
   }
   return mesh;
 }
+
+/// The side of Cylinder without its caps: an open surface with two boundary circles.
+inline TriangleMesh OpenCylinder(std::uint32_t around, std::uint32_t rings)
+{
+  TriangleMesh mesh = Cylinder(around, rings);
+  mesh.Triangles.resize(2 * around * rings);
+  mesh.Points.resize(around * (rings + 1));
+  return mesh;
+}
+
+/// The square [0, 1]² at z = 0 as an n x n grid of quads: flat and open.
+inline TriangleMesh FlatSquare(std::uint32_t n)
+{
+  TriangleMesh mesh;
+  for (std::uint32_t j = 0; j <= n; ++j)
+    for (std::uint32_t i = 0; i <= n; ++i)
+    {
+      mesh.Points.emplace_back(double(i) / n, double(j) / n, 0.0);
+    }
+  auto id = [&](std::uint32_t i, std::uint32_t j) { return j * (n + 1) + i; };
+  for (std::uint32_t j = 0; j < n; ++j)
+    for (std::uint32_t i = 0; i < n; ++i)
+    {
+      mesh.Triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      mesh.Triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  return mesh;
+}
+
+/// UnitCube with a square fin on its edge y = z = 0: that edge has three triangles
+/// (non-manifold), the fin's other three edges are a boundary.
+inline TriangleMesh CubeWithFin()
+{
+  TriangleMesh mesh = UnitCube();
+  const auto p0 = static_cast<std::uint32_t>(mesh.Points.size());
+  mesh.Points.emplace_back(0.0, -0.5, -0.5);
+  mesh.Points.emplace_back(1.0, -0.5, -0.5);
+  mesh.Triangles.push_back({ 0, 1, p0 + 1 });
+  mesh.Triangles.push_back({ 0, p0 + 1, p0 });
+  return mesh;
+}
+
+/// A closed prism over the triangle (0,0), (1,0), (cos a, sin a), z in [0, 1]: its two long
+/// faces meet at the input angle a (degrees) along the z axis.
+inline TriangleMesh Wedge(double degrees)
+{
+  const double a = degrees * 3.14159265358979323846 / 180.0;
+  TriangleMesh mesh;
+  const double xy[3][2] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { std::cos(a), std::sin(a) } };
+  for (int z = 0; z < 2; ++z)
+    for (const auto& p : xy)
+    {
+      mesh.Points.emplace_back(p[0], p[1], double(z));
+    }
+  mesh.Triangles = { { 0, 2, 1 }, { 3, 4, 5 } };
+  for (std::uint32_t k = 0; k < 3; ++k)
+  {
+    const std::uint32_t l = (k + 1) % 3;
+    mesh.Triangles.push_back({ k, l, l + 3 });
+    mesh.Triangles.push_back({ k, l + 3, k + 3 });
+  }
+  return mesh;
+}
 } // namespace faithful::test

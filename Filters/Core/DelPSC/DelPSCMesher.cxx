@@ -11,6 +11,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <cstdio>
 #include <cstdlib>
 
@@ -128,7 +129,9 @@ public:
   void Run()
   {
     auto start = std::chrono::steady_clock::now();
-    this->Protection.Protect(this->Lambda, 1e-6);
+    // Valid input never needs balls this small (Lemma 5); curves that touch away from a
+    // 0-face, or meet at an angle below about 0.1°, would shrink them without end.
+    this->Protection.Protect(this->Lambda, 1e-3 * this->Lambda);
     this->Result.ProtectionSeconds = Seconds(start);
     this->Result.ProtectionRefinements = this->Protection.RefineBallCalls();
     start = std::chrono::steady_clock::now();
@@ -644,7 +647,7 @@ private:
       }
     }
     const double d2 = ball == NoBall ? -std::numeric_limits<double>::infinity() : balls[ball].Radius * balls[ball].Radius;
-    if (haveFacet && d1 > d2 && d1 > 0.0 &&
+    if (haveFacet && d1 > d2 && d1 > this->MinimumSize * this->MinimumSize &&
       this->InsertSurfacePoint(worst.Center, FarthestPart(worst), v->cell()))
     {
       ++this->Result.DiskInsertions;
@@ -691,7 +694,7 @@ private:
       }
       const bool ballFirst = offence.Separation && ball != NoBall &&
         !(part.SquaredRadius > balls[ball].Radius * balls[ball].Radius);
-      if (!ballFirst && part.SquaredRadius > 0.0 &&
+      if (!ballFirst && part.SquaredRadius > this->MinimumSize * this->MinimumSize &&
         this->InsertSurfacePoint(part.Center, offence.Patch, this->Refinement.Hint(offence.Key)))
       {
         ++this->Result.SeparationInsertions;
@@ -825,6 +828,9 @@ private:
   const PiecewiseSmoothComplex& Complex;
   const DelPSCParameters& Parameters;
   const double Lambda;
+  /// Disk-condition repairs stop at triangles this small (valid input never needs them;
+  /// the crossing sheets of a self-intersecting model would draw points without end).
+  const double MinimumSize = 1e-3 * Lambda;
   const ProgressCallback& Progress;
   DelPSCResult& Result;
   TriangleMeshOracle Oracle;
@@ -842,18 +848,103 @@ private:
   std::vector<std::pair<std::uint32_t, std::uint32_t>> Link;
 };
 
-double DefaultLambda(const Box3& box)
+/// Width of the points across direction n.
+double Extent(const PointList<3>& points, const Vec3& n)
 {
-  Vec3 size = box.High - box.Low;
-  std::sort(size.data(), size.data() + 3);
-  for (int k = 0; k < 3; ++k)
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const Vec3& p : points)
   {
-    if (size[k] >= 0.01 * size[2])
+    const double x = p.dot(n);
+    low = std::min(low, x);
+    high = std::max(high, x);
+  }
+  return high - low;
+}
+
+/// The smallest width of the model over directions (orthogonal to `across` when given):
+/// the smallest dimension of its bounding box turned to fit, so that λ does not depend on
+/// the model's orientation. Candidates: the triangles' normals (a CAD model's width is
+/// across faces) and a spread of directions; the best one is polished by pattern search.
+double MinimumWidth(const TriangleMesh& mesh, const PointList<3>& normals, const Vec3* across, Vec3& direction)
+{
+  auto admissible = [&](Vec3 n) {
+    if (across)
     {
-      return 0.05 * size[k];
+      n -= n.dot(*across) * *across;
+    }
+    const double norm = n.norm();
+    return norm > 1e-6 ? Vec3(n / norm) : Vec3(Vec3::Zero());
+  };
+  std::vector<Vec3> candidates;
+  const std::size_t stride = std::max<std::size_t>(1, normals.size() / 1500);
+  for (std::size_t t = 0; t < normals.size(); t += stride)
+  {
+    candidates.push_back(normals[t]);
+  }
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 16; ++j)
+    {
+      const double theta = 3.14159265358979323846 * (i + 0.5) / 16, phi = 3.14159265358979323846 * j / 8;
+      candidates.emplace_back(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    }
+  double best = std::numeric_limits<double>::infinity();
+  direction = Vec3::UnitX();
+  for (const Vec3& c : candidates)
+  {
+    const Vec3 n = admissible(c);
+    if (n.squaredNorm() == 0.0)
+    {
+      continue;
+    }
+    const double w = Extent(mesh.Points, n);
+    if (w < best)
+    {
+      best = w;
+      direction = n;
     }
   }
-  return 0.05 * size[2];
+  for (double step = 0.05; step > 1e-10;)
+  {
+    const Vec3 u = direction.unitOrthogonal(), v = direction.cross(u);
+    bool improved = false;
+    for (const Vec3& d : { u, Vec3(-u), v, Vec3(-v) })
+    {
+      const Vec3 n = admissible(direction + step * d);
+      if (n.squaredNorm() == 0.0)
+      {
+        continue;
+      }
+      const double w = Extent(mesh.Points, n);
+      if (w < best)
+      {
+        best = w;
+        direction = n;
+        improved = true;
+      }
+    }
+    step = improved ? step : step * 0.5;
+  }
+  return best;
+}
+
+/// The paper's λ: 5% of the smallest bounding-box dimension, the box turned to fit; a
+/// dimension below 1% of the model's diameter (a flat model) is skipped for the next.
+double DefaultLambda(const TriangleMesh& mesh)
+{
+  const PointList<3> normals = TriangleNormals(mesh);
+  Box3 box;
+  for (const Vec3& p : mesh.Points)
+  {
+    box.Add(p);
+  }
+  Vec3 first;
+  const double width = MinimumWidth(mesh, normals, nullptr, first);
+  if (width >= 0.01 * box.Diagonal())
+  {
+    return 0.05 * width;
+  }
+  Vec3 second;
+  return 0.05 * MinimumWidth(mesh, normals, &first, second);
 }
 } // namespace
 
@@ -886,12 +977,38 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
   // the output is invariant under translation and scaling to the last bit the data allow.
   const Vec3 middle = 0.5 * (box.Low + box.High);
   const double scale = 1.0 / diagonal;
+  // Points with equal coordinates are one point (an unwelded seam would otherwise be two
+  // boundary curves on top of each other, which no protecting balls separate).
   TriangleMesh mesh;
-  mesh.Points.reserve(input.Points.size());
-  for (const Vec3& p : input.Points)
+  std::vector<std::uint32_t> weld(input.Points.size());
   {
-    mesh.Points.push_back((p - middle) * scale);
+    std::vector<std::uint32_t> order(input.Points.size());
+    std::iota(order.begin(), order.end(), 0u);
+    auto less = [&](std::uint32_t a, std::uint32_t b) {
+      const Vec3& p = input.Points[a];
+      const Vec3& q = input.Points[b];
+      return std::make_tuple(p.x(), p.y(), p.z(), a) < std::make_tuple(q.x(), q.y(), q.z(), b);
+    };
+    std::sort(order.begin(), order.end(), less);
+    std::vector<std::uint32_t> representative(input.Points.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+      const bool same = k > 0 && input.Points[order[k]] == input.Points[order[k - 1]];
+      representative[order[k]] = same ? representative[order[k - 1]] : order[k];
+    }
+    std::vector<std::uint32_t> index(input.Points.size(), std::numeric_limits<std::uint32_t>::max());
+    for (std::uint32_t i = 0; i < input.Points.size(); ++i)
+    {
+      const std::uint32_t r = representative[i];
+      if (index[r] == std::numeric_limits<std::uint32_t>::max())
+      {
+        index[r] = static_cast<std::uint32_t>(mesh.Points.size());
+        mesh.Points.push_back((input.Points[r] - middle) * scale);
+      }
+      weld[i] = index[r];
+    }
   }
+  const std::size_t welded = input.Points.size() - mesh.Points.size();
   // Triangles with a repeated vertex are no triangles; zero-area ones with three distinct
   // vertices stay (the oracle skips them, the complex keeps its edges).
   if (!patchIds.empty() && patchIds.size() != input.Triangles.size())
@@ -899,15 +1016,25 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
     throw InputError{ "the patch ids must give one value per triangle" };
   }
   std::vector<std::uint32_t> keptPatchIds;
+  std::size_t zeroArea = 0;
   for (std::size_t t = 0; t < input.Triangles.size(); ++t)
   {
-    const Triangle& tri = input.Triangles[t];
-    if (tri[0] >= input.Points.size() || tri[1] >= input.Points.size() || tri[2] >= input.Points.size())
+    const Triangle& original = input.Triangles[t];
+    if (original[0] >= input.Points.size() || original[1] >= input.Points.size() || original[2] >= input.Points.size())
     {
       throw InputError{ "a triangle refers to a point that does not exist" };
     }
+    const Triangle tri = { weld[original[0]], weld[original[1]], weld[original[2]] };
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
     {
+      continue;
+    }
+    // Zero area: no normal, no patch; its edges would make curves that run along others
+    // (a cap's long edge), which no protecting balls can separate.
+    const Vec3 a = mesh.Points[tri[0]], b = mesh.Points[tri[1]], c = mesh.Points[tri[2]];
+    if (!((b - a).cross(c - a).norm() > 1e-14))
+    {
+      ++zeroArea;
       continue;
     }
     mesh.Triangles.push_back(tri);
@@ -918,21 +1045,36 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
   }
   if (mesh.Triangles.empty())
   {
-    throw InputError{ "every triangle of the input repeats a vertex" };
+    throw InputError{ "every triangle of the input is degenerate (a repeated vertex or zero area)" };
   }
   DelPSCResult result;
   if (input.Triangles.size() != mesh.Triangles.size())
   {
     result.Warnings.push_back(std::to_string(input.Triangles.size() - mesh.Triangles.size()) +
-      " triangles with a repeated vertex were skipped");
+      " degenerate triangles were skipped (" + std::to_string(zeroArea) + " of zero area, the others repeat a vertex)");
+  }
+  if (welded > 0)
+  {
+    result.Warnings.push_back(std::to_string(welded) + " input points repeat the coordinates of another and were merged");
+  }
+  // What the model is, said before meshing it: DelPSC meshes open and non-manifold models
+  // (their boundary and non-manifold edges are curves), but a model that intersects itself
+  // is no complex, and the disk condition cannot hold where its sheets cross.
+  const MeshTopology topology = AnalyzeTopology(mesh.Triangles);
+  if (topology.NonManifoldVertices > 0)
+  {
+    result.Warnings.push_back("the input has " + std::to_string(topology.NonManifoldVertices) +
+      " non-manifold vertices: they become corners of the complex");
+  }
+  const std::size_t crossings = CountSelfIntersections(mesh, 1000);
+  if (crossings > 0)
+  {
+    result.Warnings.push_back("the input intersects itself (" + std::to_string(crossings) + (crossings >= 1000 ? "+" : "") +
+      " pairs of triangles): it is not a piecewise smooth complex; where its sheets cross the disk condition "
+      "cannot hold and the mesh is refined there only down to 1/1000 of lambda");
   }
   result.Complex = ExtractPiecewiseSmoothComplex(mesh, parameters.FeatureAngle, keptPatchIds);
-  Box3 unit;
-  for (const Vec3& p : mesh.Points)
-  {
-    unit.Add(p);
-  }
-  const double lambda = parameters.Lambda > 0.0 ? parameters.Lambda * scale : DefaultLambda(unit);
+  const double lambda = parameters.Lambda > 0.0 ? parameters.Lambda * scale : DefaultLambda(mesh);
   if (lambda < 1e-4)
   {
     throw InputError{ "lambda is below 1e-4 of the bounding-box diagonal: the point cap would be reached long "

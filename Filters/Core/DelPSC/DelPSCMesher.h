@@ -29,8 +29,9 @@ struct DelPSCParameters
 {
   double FeatureAngle = 30.0; ///< degrees between facet normals that makes an edge sharp
   /// The input scale λ: the largest protecting ball and the largest size(t, σ), in the
-  /// model's units. 0 = 5% of the smallest bounding-box dimension (the paper's experiments;
-  /// dimensions below 1% of the largest, flat models, are skipped).
+  /// model's units. 0 = 5% of the smallest bounding-box dimension (the paper's experiments),
+  /// the box turned to fit the model (its minimum width: independent of the orientation);
+  /// a width below 1% of the diagonal (a flat model) is skipped for the next dimension.
   double Lambda = 0.0;
   std::size_t MaxNumberOfPoints = 500000;
   bool GlobalDiskRefinement = false;

@@ -80,10 +80,19 @@ PiecewiseSmoothComplex ExtractPiecewiseSmoothComplex(
   }
   complex.NumberOfPatches = static_cast<std::uint32_t>(patchOfRoot.size());
 
-  // 0-faces: feature vertices whose feature degree is not 2.
+  // 0-faces: feature vertices whose feature degree is not 2, or where the chain turns by
+  // more than the feature angle.
   for (const auto& [v, neighbours] : featureNeighbours)
   {
-    if (neighbours.size() != 2)
+    bool kink = false;
+    if (neighbours.size() == 2)
+    {
+      const Vec3 in = mesh.Points[v] - mesh.Points[neighbours[0]];
+      const Vec3 out = mesh.Points[neighbours[1]] - mesh.Points[v];
+      const double lengths = in.norm() * out.norm();
+      kink = lengths > 0.0 && in.dot(out) < cosFeature * lengths;
+    }
+    if (neighbours.size() != 2 || kink)
     {
       complex.Corners.push_back(v);
     }

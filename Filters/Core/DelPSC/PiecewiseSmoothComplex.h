@@ -2,8 +2,10 @@
 // The piecewise smooth complex (PSC) of seed 001 read off a polygonal model: its 1-faces
 // are the chains of sharp edges (the normals of the two triangles differ by more than the
 // feature angle, vtkFeatureEdges' convention), boundary edges and non-manifold edges; its
-// 0-faces are where those chains end, meet or branch (and one vertex on each closed chain
-// without such a point); its 2-faces are the patches of triangles the 1-faces separate.
+// 0-faces are where those chains end, meet or branch, where a chain turns by more than the
+// feature angle (a 1-face is smooth: the corner of a square hole is a 0-face), and one
+// vertex on each closed chain without such a point; its 2-faces are the patches of
+// triangles the 1-faces separate.
 // The first step of DelPSC (issue 5); the protection and the refinement build on it.
 #pragma once
 

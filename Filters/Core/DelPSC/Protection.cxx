@@ -463,12 +463,35 @@ void CurveProtection::Separate()
     {
       return;
     }
+    // A ball next to one refined in this round waits for the next round: its ρ would be
+    // bound by the new small neighbour, and refining a whole run of balls one after another
+    // would shrink them geometrically along the curve (seen: 45 000 balls on a 2° wedge).
+    const auto firstNew = static_cast<std::uint32_t>(this->Pool.size());
+    std::set<std::uint32_t> touched;
     for (std::uint32_t b : marked)
     {
-      if (this->Pool[b].Alive)
+      if (!this->Pool[b].Alive || touched.count(b))
       {
-        this->RefineBall(b);
+        continue;
       }
+      bool wait = false;
+      for (std::uint32_t curve : this->BallCurves[b])
+      {
+        const auto& on = this->OnCurve[curve];
+        for (const auto& entry : this->EntriesOn(b, curve))
+        {
+          for (auto n : { entry == on.begin() ? on.end() : std::prev(entry), std::next(entry) })
+          {
+            wait = wait || (n != on.end() && (n->second >= firstNew || touched.count(n->second)));
+          }
+        }
+      }
+      if (wait)
+      {
+        continue;
+      }
+      touched.insert(b);
+      this->RefineBall(b);
     }
   }
 }

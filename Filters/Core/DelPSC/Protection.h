@@ -4,7 +4,7 @@
 //   C1   a vertex ball at each 0-face;
 //   C2   adjacent balls b = B(c, r), b' = B(c', r'), r' ≤ r, intersect deeply:
 //        d(c, c') ≤ r + (6/7) r';
-//   C3.a when c' lies in seg(b), the curve length between c and c' is ≥ (4/3) r;
+//   C3.a when c' lies inside b (open: the end game puts it on b's sphere), the curve length between c and c' is ≥ (4/3) r;
 //   C3.b balls on different curves are disjoint, non-adjacent balls on a common curve have
 //        a weighted distance d(c, c')² - r² - r'² larger than the smaller radius².
 // Routines of the paper: Cover (aiding balls of radius ρ/3 and the end game: the enlarged

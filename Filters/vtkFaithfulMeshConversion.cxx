@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkFaithfulMeshConversion.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+namespace faithful
+{
+namespace vtk
+{
+std::string ToTriangleMesh(
+  vtkPolyData* input, TriangleMesh& mesh, const std::string& cellArray, std::vector<double>* cellValues)
+{
+  mesh = TriangleMesh();
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return "the input has no points";
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    return "the input has no polygons or triangle strips: it is not a surface mesh";
+  }
+  vtkDataArray* values = cellArray.empty() ? nullptr : input->GetCellData()->GetArray(cellArray.c_str());
+  if (!cellArray.empty() && !values)
+  {
+    return "the input has no cell array named '" + cellArray + "'";
+  }
+  vtkNew<vtkPolyData> surfaceOnly;
+  surfaceOnly->SetPoints(input->GetPoints());
+  surfaceOnly->SetPolys(input->GetPolys());
+  surfaceOnly->SetStrips(input->GetStrips());
+  if (values)
+  {
+    // Cell data of a vtkPolyData is ordered verts, lines, polys, strips: keep the part of
+    // the polygons and strips.
+    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    const vtkIdType count = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+    vtkNew<vtkDoubleArray> copy;
+    copy->SetName("FaithfulCellValue");
+    copy->SetNumberOfTuples(count);
+    for (vtkIdType c = 0; c < count; ++c)
+    {
+      copy->SetValue(c, values->GetComponent(first + c, 0));
+    }
+    surfaceOnly->GetCellData()->AddArray(copy);
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(surfaceOnly);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+  mesh.Points.resize(triangles->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < triangles->GetNumberOfPoints(); ++i)
+  {
+    triangles->GetPoint(i, mesh.Points[i].data());
+  }
+  vtkDataArray* carried = values ? triangles->GetCellData()->GetArray("FaithfulCellValue") : nullptr;
+  if (cellValues)
+  {
+    cellValues->clear();
+  }
+  const vtkIdType* ids = nullptr;
+  vtkIdType count = 0;
+  vtkIdType cell = 0;
+  vtkCellArray* polys = triangles->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++cell)
+  {
+    if (count == 3)
+    {
+      mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[1]),
+        static_cast<std::uint32_t>(ids[2]) });
+      if (carried && cellValues)
+      {
+        cellValues->push_back(carried->GetComponent(cell, 0));
+      }
+    }
+  }
+  if (mesh.Triangles.empty())
+  {
+    return "the input's polygons give no triangles";
+  }
+  return {};
+}
+
+void FromTriangleMesh(const TriangleMesh& mesh, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.Points.size()));
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    points->SetPoint(static_cast<vtkIdType>(i), mesh.Points[i].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(static_cast<vtkIdType>(mesh.Triangles.size()), 3 * static_cast<vtkIdType>(mesh.Triangles.size()));
+  for (const Triangle& t : mesh.Triangles)
+  {
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+}
+
+void AddFieldValue(vtkPolyData* output, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, value);
+  output->GetFieldData()->AddArray(array);
+}
+} // namespace vtk
+} // namespace faithful
