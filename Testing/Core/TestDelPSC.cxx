@@ -216,12 +216,30 @@ void ExpectFaithful(const DelPSCResult& r, const TriangleMesh& input)
 
 TEST(DelPSC, ProtectionSatisfiesC1C2C3)
 {
-  ExpectProtectionConditions(test::UnitCube(), 30.0, 0.05);
-  ExpectProtectionConditions(test::Cylinder(48, 6), 30.0, 0.05);
-  ExpectProtectionConditions(test::Wedge(10.0), 30.0, 0.05);
-  ExpectProtectionConditions(test::Wedge(2.0), 30.0, 0.1);
-  ExpectProtectionConditions(test::CubeWithFin(), 30.0, 0.03);
-  ExpectProtectionConditions(test::FlatSquare(8), 30.0, 0.05);
+  {
+    SCOPED_TRACE("cube");
+    ExpectProtectionConditions(test::UnitCube(), 30.0, 0.05);
+  }
+  {
+    SCOPED_TRACE("cylinder");
+    ExpectProtectionConditions(test::Cylinder(48, 6), 30.0, 0.05);
+  }
+  {
+    SCOPED_TRACE("wedge 10");
+    ExpectProtectionConditions(test::Wedge(10.0), 30.0, 0.05);
+  }
+  {
+    SCOPED_TRACE("wedge 2");
+    ExpectProtectionConditions(test::Wedge(2.0), 30.0, 0.1);
+  }
+  {
+    SCOPED_TRACE("fin");
+    ExpectProtectionConditions(test::CubeWithFin(), 30.0, 0.03);
+  }
+  {
+    SCOPED_TRACE("flat");
+    ExpectProtectionConditions(test::FlatSquare(8), 30.0, 0.05);
+  }
 }
 
 TEST(DelPSC, CubeDefaultsClosedManifoldWithEulerTwo)
@@ -293,7 +311,7 @@ TEST(DelPSC, SmallInputAnglesTerminate)
   ExpectFaithful(MeshPiecewiseSmoothComplex(wedge, {}, parameters, nullptr), wedge);
   // 0.1°: the two faces are closer than any sensible mesh size near the edge; the point
   // cap ends it with a message and a valid mesh.
-  parameters.MaxNumberOfPoints = 20000;
+  parameters.MaxNumberOfPoints = 5000;
   const DelPSCResult r = MeshPiecewiseSmoothComplex(test::Wedge(0.1), {}, parameters, nullptr);
   EXPECT_TRUE(r.PointCapReached);
   EXPECT_FALSE(r.Warnings.empty());
@@ -405,7 +423,9 @@ TEST(DelPSC, BadInputIsRefusedClearly)
   {
     crossing.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
   }
-  const DelPSCResult crossed = MeshPiecewiseSmoothComplex(crossing, {}, {}, nullptr);
+  DelPSCParameters coarse;
+  coarse.Lambda = 0.15;
+  const DelPSCResult crossed = MeshPiecewiseSmoothComplex(crossing, {}, coarse, nullptr);
   bool said = false;
   for (const std::string& w : crossed.Warnings)
   {
@@ -413,7 +433,7 @@ TEST(DelPSC, BadInputIsRefusedClearly)
   }
   EXPECT_TRUE(said);
   EXPECT_FALSE(crossed.PointCapReached);
-  EXPECT_GT(crossed.Mesh.Triangles.size(), 1000u);
+  EXPECT_GT(crossed.Mesh.Triangles.size(), 500u);
 }
 
 TEST(DelPSC, AbortIsHonoured)

@@ -12,8 +12,6 @@
 #include <numeric>
 #include <set>
 #include <tuple>
-#include <cstdio>
-#include <cstdlib>
 
 namespace faithful
 {
@@ -794,8 +792,6 @@ private:
     {
       if (this->Handles[id] != VertexHandle() && this->Check(id) != Violation::None)
       {
-        if (getenv("DBG")) { auto vv=this->Check(id); this->Refinement.Around(this->Handles[id], this->Umbrella); fprintf(stderr, "viol id %u dim %d face %u type %d umb %zu\n", id, this->Labels[id].Dimension, this->Labels[id].Face, (int)vv, this->Umbrella.size());
-          for (auto& [k,f] : this->Umbrella) { fprintf(stderr, "   f %u %u %u r2 %g parts", k[0]->info(), k[1]->info(), k[2]->info(), f->SquaredRadius); for (auto&p:f->Parts) fprintf(stderr," %u:%g", p.Label, p.SquaredRadius); fprintf(stderr, " dims %d %d %d\n", this->Labels[k[0]->info()].Dimension, this->Labels[k[1]->info()].Dimension, this->Labels[k[2]->info()].Dimension);} }
         ++r.DiskViolations;
       }
     }
@@ -830,7 +826,7 @@ private:
   const double Lambda;
   /// Disk-condition repairs stop at triangles this small (valid input never needs them;
   /// the crossing sheets of a self-intersecting model would draw points without end).
-  const double MinimumSize = 1e-3 * Lambda;
+  const double MinimumSize = Lambda / 200.0;
   const ProgressCallback& Progress;
   DelPSCResult& Result;
   TriangleMeshOracle Oracle;
@@ -1071,7 +1067,7 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
   {
     result.Warnings.push_back("the input intersects itself (" + std::to_string(crossings) + (crossings >= 1000 ? "+" : "") +
       " pairs of triangles): it is not a piecewise smooth complex; where its sheets cross the disk condition "
-      "cannot hold and the mesh is refined there only down to 1/1000 of lambda");
+      "cannot hold and the mesh is refined there only down to lambda/200");
   }
   result.Complex = ExtractPiecewiseSmoothComplex(mesh, parameters.FeatureAngle, keptPatchIds);
   const double lambda = parameters.Lambda > 0.0 ? parameters.Lambda * scale : DefaultLambda(mesh);

@@ -8,8 +8,6 @@
 #include <limits>
 #include <queue>
 #include <set>
-#include <cstdio>
-#include <cstdlib>
 
 namespace faithful
 {
@@ -458,7 +456,6 @@ void CurveProtection::Separate()
       }
     }
     this->UnseparatedPairs = stuck;
-    if (getenv("DBG")) fprintf(stderr, "separate round %zu alive %zu marked %zu\n", round, alive.size(), marked.size());
     if (marked.empty())
     {
       return;
@@ -508,7 +505,7 @@ void CurveProtection::Protect(double lambda, double minimumRadius)
       this->Pool[id].Radius *= 0.5;
     }
   }
-  // Step 2: Cover each curve between its vertex balls, ρ = the smaller of their radii.
+  // Step 2: Cover each curve between its vertex balls.
   for (std::uint32_t curve = 0; curve < this->Curves.size(); ++curve)
   {
     const FeatureCurve& g = this->Curves[curve];
@@ -516,7 +513,10 @@ void CurveProtection::Protect(double lambda, double minimumRadius)
     const ProtectingBall& v = this->Pool[this->CornerBall[this->CurveEnd[curve]]];
     const double x = g.Exit(0.0, +1, u.Center, u.Radius);
     const double y = g.Exit(g.Length(), -1, v.Center, v.Radius);
-    this->Cover(curve, x, y, std::min(u.Radius, v.Radius), 0.0, g.Length());
+    // The paper's ρ is min(r_u, r_v); Lemma 4 needs ρ below the neighbours' radii, which the
+    // 7ρ/6 end-game ball then exceeds (and holds the vertex ball's center: C3.a fails,
+    // seen on a wedge): 6/7 of it, as in RefineBall.
+    this->Cover(curve, x, y, 6.0 / 7.0 * std::min(u.Radius, v.Radius), 0.0, g.Length());
   }
   // Step 3: refine every ball larger than λ, largest first.
   std::priority_queue<std::pair<double, std::uint32_t>> large;
