@@ -163,8 +163,6 @@ int vtkDelPSCMesher::RequestData(
   AddFieldValue(output, "DiskInsertions", static_cast<double>(result.DiskInsertions));
   AddFieldValue(output, "SeparationInsertions", static_cast<double>(result.SeparationInsertions));
   AddFieldValue(output, "SizeInsertions", static_cast<double>(result.SizeInsertions));
-  AddFieldValue(output, "ProtectionSeconds", result.ProtectionSeconds);
-  AddFieldValue(output, "MeshingSeconds", result.MeshingSeconds);
 
   // Port 2: the protecting balls; port 1: the curves through their centers.
   vtkNew<vtkPoints> centers;

@@ -24,7 +24,7 @@
  * Output port 0: the mesh, cell data PatchId, point data Normals, FaceDimension (0 corner,
  * 1 curve, 2 patch) and FaceId (index of that corner, curve or patch). Field data: Lambda,
  * DiskConditionViolations, PointCapReached, ClosedManifold, EulerCharacteristic, the counts
- * of corners, curves and patches, of the paper's step-2 operations and the times.
+ * of corners, curves and patches and of the paper's step-2 operations.
  * Port 1: the protected feature curves as polylines through the ball centers (cell data
  * CurveId). Port 2: the protecting balls (points with Radius, FaceDimension, FaceId; one
  * vertex cell each).

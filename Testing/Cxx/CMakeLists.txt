@@ -7,6 +7,9 @@ target_compile_definitions(FaithfulTestSupport PUBLIC
   "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")
 
 set(faithful_vtk_tests
+  TestDelPSCMesher
+  TestDelPSCMesherBadInput
+  TestDelPSCMesherInvariance
   TestLipschitzChewMesher
   TestLipschitzChewMesherBadInput
   TestLipschitzChewMesherInvariance
@@ -16,7 +19,8 @@ set(faithful_vtk_tests
 list(TRANSFORM faithful_vtk_tests APPEND ".cxx" OUTPUT_VARIABLE faithful_vtk_test_files)
 create_test_sourcelist(faithful_vtk_test_sources FaithfulFiltersCxxTests.cxx ${faithful_vtk_test_files})
 add_executable(FaithfulFiltersCxxTests ${faithful_vtk_test_sources})
-target_link_libraries(FaithfulFiltersCxxTests PRIVATE Faithful::Filters FaithfulTestSupport
+# Faithful::Core for its mesh checks (topology, self-intersections) on the outputs.
+target_link_libraries(FaithfulFiltersCxxTests PRIVATE Faithful::Filters Faithful::Core FaithfulTestSupport
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms)
 vtk_module_autoinit(TARGETS FaithfulFiltersCxxTests MODULES Faithful::Filters VTK::IOXML)
 foreach (test IN LISTS faithful_vtk_tests)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Small helpers shared by the VTK filter tests: read the "x y" sample files and the OFF
-// meshes of Testing/Data, and collect the errors and warnings a filter reports.
+// meshes of Testing/Data, move data by a transform, and collect the errors and warnings a
+// filter reports.
 #pragma once
 
 #include "vtkCellArray.h"
@@ -9,6 +10,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include <fstream>
 #include <sstream>
@@ -81,6 +84,18 @@ inline vtkSmartPointer<vtkPolyData> ReadOffFile(const std::string& name)
 }
 
 /// Records error and warning events of the objects it observes.
+/// A copy of data moved by transform.
+inline vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* data, vtkTransform* transform)
+{
+  vtkNew<vtkTransformPolyDataFilter> filter;
+  filter->SetInputData(data);
+  filter->SetTransform(transform);
+  filter->Update();
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  output->DeepCopy(filter->GetOutput());
+  return output;
+}
+
 class MessageObserver : public vtkCommand
 {
 public:

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // vtkLipschitzChewMesher on bad input: a clear error or warning, an empty or valid output,
 // never a crash or a hang.
-#include "FaithfulTestData.h"
+#include "FaithfulBadInput.h"
 
 #include "vtkCellArray.h"
 #include "vtkExecutive.h"
@@ -37,61 +37,23 @@ public:
 };
 vtkStandardNewMacro(NaNSphere);
 
-struct Outcome
-{
-  std::string Errors;
-  std::string Warnings;
-  vtkIdType Points = 0;
-  vtkIdType Triangles = 0;
-};
+using faithful_test::Outcome;
+using faithful_test::Tetrahedron;
+
+faithful_test::Expectations expectations;
 
 Outcome Run(const std::function<void(vtkLipschitzChewMesher*)>& setup)
 {
-  vtkNew<vtkLipschitzChewMesher> mesher;
-  vtkNew<faithful_test::MessageObserver> observer;
-  observer->Watch(mesher);
-  observer->Watch(mesher->GetExecutive());
-  setup(mesher);
-  mesher->Update();
-  return { observer->Errors, observer->Warnings, mesher->GetOutput()->GetNumberOfPoints(),
-    mesher->GetOutput()->GetNumberOfPolys() };
+  return faithful_test::RunCaught<vtkLipschitzChewMesher>(setup);
 }
-
-int failures = 0;
 void Expect(bool condition, const std::string& what, const Outcome& o)
 {
-  if (!condition)
-  {
-    ++failures;
-    std::cerr << "FAILED: " << what << "\n  errors: " << o.Errors << "\n  warnings: " << o.Warnings << "\n";
-  }
+  expectations.Expect(condition, what, o);
 }
-
 void ExpectRejected(const std::string& what, const std::string& keyword,
   const std::function<void(vtkLipschitzChewMesher*)>& setup)
 {
-  const Outcome o = Run(setup);
-  Expect(o.Errors.find(keyword) != std::string::npos, what + ": error mentions '" + keyword + "'", o);
-  Expect(o.Points == 0 && o.Triangles == 0, what + ": output is empty", o);
-}
-
-vtkSmartPointer<vtkPolyData> Tetrahedron(bool closed, double scale = 1.0)
-{
-  vtkNew<vtkPoints> points;
-  points->InsertNextPoint(0, 0, 0);
-  points->InsertNextPoint(scale, 0, 0);
-  points->InsertNextPoint(0, scale, 0);
-  points->InsertNextPoint(0, 0, scale);
-  vtkNew<vtkCellArray> polys;
-  const vtkIdType faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
-  for (int f = 0; f < (closed ? 4 : 3); ++f)
-  {
-    polys->InsertNextCell(3, faces[f]);
-  }
-  auto data = vtkSmartPointer<vtkPolyData>::New();
-  data->SetPoints(points);
-  data->SetPolys(polys);
-  return data;
+  expectations.ExpectRejected<vtkLipschitzChewMesher>(what, keyword, setup);
 }
 } // namespace
 
@@ -159,35 +121,16 @@ int TestLipschitzChewMesherBadInput(int, char*[])
   }
   {
     const Outcome o = Run([](vtkLipschitzChewMesher* m) {
-      auto data = Tetrahedron(true);
-      // A fin: a fifth point and a triangle on the edge (0, 1), which then has three.
-      data->GetPoints()->InsertNextPoint(0.5, -0.5, -0.5);
-      const vtkIdType fin[3] = { 0, 1, 4 };
-      data->GetPolys()->InsertNextCell(3, fin);
-      m->SetInputData(data);
+      m->SetInputData(faithful_test::TetrahedronWithFin());
     });
     Expect(o.Warnings.find("not a closed 2-manifold") != std::string::npos, "non-manifold mesh: warned", o);
   }
   // A self-intersecting mesh: two interpenetrating tetrahedra.
   {
     const Outcome o = Run([](vtkLipschitzChewMesher* m) {
-      auto data = Tetrahedron(true);
-      const vtkIdType offset = data->GetNumberOfPoints();
-      for (int i = 0; i < 4; ++i)
-      {
-        double p[3];
-        data->GetPoint(i, p);
-        data->GetPoints()->InsertNextPoint(p[0] + 0.3, p[1] + 0.2, p[2] + 0.1);
-      }
-      const vtkIdType faces[4][3] = { { 0, 2, 1 }, { 0, 1, 3 }, { 1, 2, 3 }, { 0, 3, 2 } };
-      for (const auto& f : faces)
-      {
-        const vtkIdType shifted[3] = { f[0] + offset, f[1] + offset, f[2] + offset };
-        data->GetPolys()->InsertNextCell(3, shifted);
-      }
-      m->SetInputData(data);
+      m->SetInputData(faithful_test::CrossingTetrahedra());
     });
     Expect(o.Warnings.find("intersects itself") != std::string::npos, "self-intersecting mesh: warned", o);
   }
-  return failures == 0 ? 0 : 1;
+  return expectations.Failures == 0 ? 0 : 1;
 }

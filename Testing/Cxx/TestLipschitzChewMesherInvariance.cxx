@@ -12,12 +12,12 @@
 #include "vtkLipschitzChewMesher.h"
 #include "vtkNew.h"
 #include "vtkTransform.h"
-#include "vtkTransformPolyDataFilter.h"
 
 #include <cmath>
 #include <iostream>
 
 using faithful_test::FieldValue;
+using faithful_test::Transformed;
 
 namespace
 {
@@ -31,16 +31,6 @@ vtkSmartPointer<vtkPolyData> MeshOf(vtkPolyData* input)
   return output;
 }
 
-vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* data, vtkTransform* transform)
-{
-  vtkNew<vtkTransformPolyDataFilter> filter;
-  filter->SetInputData(data);
-  filter->SetTransform(transform);
-  filter->Update();
-  auto output = vtkSmartPointer<vtkPolyData>::New();
-  output->DeepCopy(filter->GetOutput());
-  return output;
-}
 } // namespace
 
 int TestLipschitzChewMesherInvariance(int, char*[])

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// vtkDelPSCMesher on bad input: a clear error or warning, an empty or valid output, never a
+// crash or an endless loop.
+#include "FaithfulBadInput.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
+#include "vtkDelPSCMesher.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+
+#include <cmath>
+#include <limits>
+
+using faithful_test::Outcome;
+using faithful_test::Tetrahedron;
+
+namespace
+{
+faithful_test::Expectations expectations;
+
+Outcome Run(const std::function<void(vtkDelPSCMesher*)>& setup)
+{
+  return faithful_test::RunCaught<vtkDelPSCMesher>(setup);
+}
+void ExpectRejected(const std::string& what, const std::string& keyword, const std::function<void(vtkDelPSCMesher*)>& setup)
+{
+  expectations.ExpectRejected<vtkDelPSCMesher>(what, keyword, setup);
+}
+void ExpectMeshedWith(const std::string& what, const std::string& warning, const std::function<void(vtkDelPSCMesher*)>& setup)
+{
+  const Outcome o = Run(setup);
+  expectations.Expect(o.Errors.empty() && o.Triangles > 0, what + ": meshed without error", o);
+  expectations.Expect(warning.empty() || o.Warnings.find(warning) != std::string::npos,
+    what + ": warning mentions '" + warning + "'", o);
+}
+} // namespace
+
+int TestDelPSCMesherBadInput(int, char*[])
+{
+  ExpectRejected("no input data", "Nothing to mesh",
+    [](vtkDelPSCMesher* m) { m->SetInputData(vtkSmartPointer<vtkPolyData>::New()); });
+  ExpectRejected("points without polygons", "no polygons", [](vtkDelPSCMesher* m) {
+    auto data = Tetrahedron(true);
+    data->SetPolys(vtkSmartPointer<vtkCellArray>::New());
+    m->SetInputData(data);
+  });
+  ExpectRejected("NaN coordinates", "NaN", [](vtkDelPSCMesher* m) {
+    auto data = Tetrahedron(true);
+    data->GetPoints()->SetPoint(3, std::nan(""), 0, 0);
+    m->SetInputData(data);
+  });
+  ExpectRejected("all points equal", "coincide", [](vtkDelPSCMesher* m) { m->SetInputData(Tetrahedron(true, 0.0)); });
+  ExpectRejected("a missing patch id array", "Region", [](vtkDelPSCMesher* m) {
+    m->SetInputData(Tetrahedron(true));
+    m->SetPatchIdArrayName("Region");
+  });
+  ExpectRejected("lambda absurdly small", "lambda", [](vtkDelPSCMesher* m) {
+    m->SetInputData(Tetrahedron(true));
+    m->SetLambda(1e-9);
+  });
+  ExpectMeshedWith("open mesh", "", [](vtkDelPSCMesher* m) { m->SetInputData(Tetrahedron(false)); });
+  ExpectMeshedWith("non-manifold edge", "", [](vtkDelPSCMesher* m) { m->SetInputData(faithful_test::TetrahedronWithFin()); });
+  ExpectMeshedWith("self-intersecting mesh", "intersects itself", [](vtkDelPSCMesher* m) {
+    m->SetInputData(faithful_test::CrossingTetrahedra());
+    m->SetLambda(0.1);
+  });
+  ExpectMeshedWith("zero-area triangle", "zero area", [](vtkDelPSCMesher* m) {
+    auto data = Tetrahedron(true);
+    data->GetPoints()->InsertNextPoint(0.5, 0.0, 0.0); // on the edge (0, 1)
+    const vtkIdType sliver[3] = { 0, 1, 4 };
+    data->GetPolys()->InsertNextCell(3, sliver);
+    m->SetInputData(data);
+  });
+  ExpectMeshedWith("every edge sharp", "", [](vtkDelPSCMesher* m) {
+    m->SetInputData(Tetrahedron(true));
+    m->SetFeatureAngle(0.0);
+  });
+  // A tiny angle between two faces (0.05 degrees): the point cap ends it and says so.
+  {
+    const Outcome o = Run([](vtkDelPSCMesher* m) {
+      vtkNew<vtkPoints> points;
+      const double a = 0.05 * 3.14159265358979323846 / 180.0;
+      for (double z : { 0.0, 1.0 })
+      {
+        points->InsertNextPoint(0, 0, z);
+        points->InsertNextPoint(1, 0, z);
+        points->InsertNextPoint(std::cos(a), std::sin(a), z);
+      }
+      vtkNew<vtkCellArray> polys;
+      const vtkIdType faces[8][3] = { { 0, 2, 1 }, { 3, 4, 5 }, { 0, 1, 4 }, { 0, 4, 3 }, { 1, 2, 5 }, { 1, 5, 4 },
+        { 2, 0, 3 }, { 2, 3, 5 } };
+      for (const auto& f : faces)
+      {
+        polys->InsertNextCell(3, f);
+      }
+      vtkNew<vtkPolyData> wedge;
+      wedge->SetPoints(points);
+      wedge->SetPolys(polys);
+      m->SetInputData(wedge);
+      m->SetLambda(0.05);
+      m->SetMaxNumberOfPoints(3000);
+    });
+    expectations.Expect(o.Warnings.find("point cap") != std::string::npos && o.Triangles > 0,
+      "tiny input angle: the point cap warned, a mesh returned", o);
+  }
+  // Abort: a warning and an empty output.
+  {
+    const Outcome o = Run([](vtkDelPSCMesher* m) {
+      m->SetInputData(Tetrahedron(true));
+      m->SetLambda(0.01);
+      vtkNew<vtkCallbackCommand> abort;
+      abort->SetCallback([](vtkObject* caller, unsigned long, void*, void*) {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      });
+      m->AddObserver(vtkCommand::ProgressEvent, abort);
+    });
+    expectations.Expect(o.Warnings.find("Aborted") != std::string::npos && o.Triangles == 0, "abort", o);
+  }
+  return expectations.Failures == 0 ? 0 : 1;
+}
