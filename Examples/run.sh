@@ -3,7 +3,8 @@
 # The main job on an embedded default: installs what is missing, builds, and reconstructs
 # closed curves from a noisy sample the project generates (two ellipses and a flower),
 # writing curves.vtp, centers.vtp and curves.png into build-<stack>/examples/; then
-# meshes a CSG implicit surface with vtkLipschitzChewMesher: lipschitz_mesh.{vtp,png}.
+# meshes a CSG implicit surface with vtkLipschitzChewMesher: lipschitz_mesh.{vtp,png}; then
+# meshes the fandisk CAD model with vtkDelPSCMesher: delpsc_mesh.{vtp,png}.
 #   bash Examples/run.sh [a|b]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../module/bootstrap.sh"
@@ -14,3 +15,5 @@ xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
   "$FAITHFUL_ROOT/Examples/Python/reconstruct_curves.py" --output "$out"
 xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
   "$FAITHFUL_ROOT/Examples/Python/mesh_lipschitz_surface.py" --output "$out"
+xvfb-run -a -s "-screen 0 1280x1024x24" /usr/bin/python3 \
+  "$FAITHFUL_ROOT/Examples/Python/mesh_piecewise_smooth.py" --output "$out"

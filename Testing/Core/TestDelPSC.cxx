@@ -309,13 +309,23 @@ TEST(DelPSC, SmallInputAnglesTerminate)
   parameters.Lambda = 0.05;
   const TriangleMesh wedge = test::Wedge(10.0);
   ExpectFaithful(MeshPiecewiseSmoothComplex(wedge, {}, parameters, nullptr), wedge);
-  // 0.1°: the two faces are closer than any sensible mesh size near the edge; the point
-  // cap ends it with a message and a valid mesh.
+  // 2°: the faces near the edge are closer than lambda; the point cap ends the refinement
+  // with a message and a valid mesh.
   parameters.MaxNumberOfPoints = 5000;
-  const DelPSCResult r = MeshPiecewiseSmoothComplex(test::Wedge(0.1), {}, parameters, nullptr);
+  const DelPSCResult r = MeshPiecewiseSmoothComplex(test::Wedge(2.0), {}, parameters, nullptr);
   EXPECT_TRUE(r.PointCapReached);
   EXPECT_FALSE(r.Warnings.empty());
   EXPECT_GT(r.Mesh.Triangles.size(), 1000u);
+  // 0.1°: protecting the curves alone would take more balls than the cap: refused early.
+  try
+  {
+    MeshPiecewiseSmoothComplex(test::Wedge(0.1), {}, parameters, nullptr);
+    ADD_FAILURE() << "a 0.1 degree wedge with a cap of 5000 points should be refused";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(e.Message.find("tiny angles"), std::string::npos) << e.Message;
+  }
 }
 
 TEST(DelPSC, SmallerLambdaConverges)

@@ -76,34 +76,31 @@ int TestDelPSCMesherBadInput(int, char*[])
     m->SetInputData(Tetrahedron(true));
     m->SetFeatureAngle(0.0);
   });
-  // A tiny angle between two faces (0.05 degrees): the point cap ends it and says so.
-  {
-    const Outcome o = Run([](vtkDelPSCMesher* m) {
-      vtkNew<vtkPoints> points;
-      const double a = 0.05 * 3.14159265358979323846 / 180.0;
-      for (double z : { 0.0, 1.0 })
-      {
-        points->InsertNextPoint(0, 0, z);
-        points->InsertNextPoint(1, 0, z);
-        points->InsertNextPoint(std::cos(a), std::sin(a), z);
-      }
-      vtkNew<vtkCellArray> polys;
-      const vtkIdType faces[8][3] = { { 0, 2, 1 }, { 3, 4, 5 }, { 0, 1, 4 }, { 0, 4, 3 }, { 1, 2, 5 }, { 1, 5, 4 },
-        { 2, 0, 3 }, { 2, 3, 5 } };
-      for (const auto& f : faces)
-      {
-        polys->InsertNextCell(3, f);
-      }
-      vtkNew<vtkPolyData> wedge;
-      wedge->SetPoints(points);
-      wedge->SetPolys(polys);
-      m->SetInputData(wedge);
-      m->SetLambda(0.05);
-      m->SetMaxNumberOfPoints(3000);
-    });
-    expectations.Expect(o.Warnings.find("point cap") != std::string::npos && o.Triangles > 0,
-      "tiny input angle: the point cap warned, a mesh returned", o);
-  }
+  // A tiny angle between two faces (0.05 degrees): protecting the curves would take more
+  // balls than the point cap; refused at once.
+  ExpectRejected("tiny input angle", "tiny angles", [](vtkDelPSCMesher* m) {
+    vtkNew<vtkPoints> points;
+    const double a = 0.05 * 3.14159265358979323846 / 180.0;
+    for (double z : { 0.0, 1.0 })
+    {
+      points->InsertNextPoint(0, 0, z);
+      points->InsertNextPoint(1, 0, z);
+      points->InsertNextPoint(std::cos(a), std::sin(a), z);
+    }
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType faces[8][3] = { { 0, 2, 1 }, { 3, 4, 5 }, { 0, 1, 4 }, { 0, 4, 3 }, { 1, 2, 5 }, { 1, 5, 4 },
+      { 2, 0, 3 }, { 2, 3, 5 } };
+    for (const auto& f : faces)
+    {
+      polys->InsertNextCell(3, f);
+    }
+    vtkNew<vtkPolyData> wedge;
+    wedge->SetPoints(points);
+    wedge->SetPolys(polys);
+    m->SetInputData(wedge);
+    m->SetLambda(0.05);
+    m->SetMaxNumberOfPoints(3000);
+  });
   // Abort: a warning and an empty output.
   {
     const Outcome o = Run([](vtkDelPSCMesher* m) {

@@ -23,7 +23,12 @@ add_test(NAME ParaView.PluginLipschitz
           "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_lipschitz.py"
           "$<TARGET_FILE:FaithfulPlugin>"
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(ParaView.PluginCurves ParaView.PluginLipschitz PROPERTIES
+add_test(NAME ParaView.PluginDelPSC
+  COMMAND "${FAITHFUL_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_delpsc.py"
+          "$<TARGET_FILE:FaithfulPlugin>"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(ParaView.PluginCurves ParaView.PluginLipschitz ParaView.PluginDelPSC PROPERTIES
   TIMEOUT 300
   LABELS "ParaView"
   # Debian's pvbatch initialises Open MPI (one rank, no mpiexec); tests run as root,

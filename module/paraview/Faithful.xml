@@ -222,6 +222,82 @@
         <ShowInMenu category="Faithful"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="DelPSCMesher"
+                 class="vtkDelPSCMesher"
+                 label="DelPSC Mesher">
+      <Documentation
+          short_help="DelPSC: Delaunay meshing of a piecewise smooth complex (sharp edges, corners, boundaries, non-manifold edges) given as a polygonal model."
+          long_help="Reads the model as a piecewise smooth complex (curves: sharp, boundary and non-manifold edges; corners; patches), protects the curves with balls and refines a weighted Delaunay triangulation until the disk condition holds at every vertex and no triangle is larger than Lambda.">
+        1-faces are chains of sharp edges (normals differing by more than Feature Angle),
+        boundary and non-manifold edges, and the edges between different values of the
+        optional patch-id cell array; 0-faces are where they end, meet, branch or turn
+        sharply; 2-faces are the patches between them. Protect covers the curves with
+        protecting balls (weighted points); Mesh2Complex refines the weighted Delaunay
+        triangulation by the disk condition D1-D4 and the size bound Lambda. Output 0:
+        the mesh with cell PatchId, point Normals, FaceDimension and FaceId; output 1:
+        the protected curves (CurveId); output 2: the protecting balls (Radius).
+        Field data: Lambda, DiskConditionViolations, ClosedManifold, EulerCharacteristic,
+        the numbers of corners, curves and patches.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation short_help="A polygonal model (polygons are triangulated).">
+          Closed or open, manifold or not; polygons and strips are triangulated,
+          vertices and lines ignored. Self-intersecting models are meshed with a warning.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle"
+                            number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation short_help="Angle (degrees) between facet normals above which an edge is a feature curve.">
+          The convention of vtkFeatureEdges: an edge whose two triangles' normals differ
+          by more than this angle is sharp; sharp chains become protected curves.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Lambda" command="SetLambda"
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation short_help="Largest protecting ball and triangle size, in input units; 0 = 5% of the model's smallest dimension.">
+          The input scale of DelPSC. 0 (default) takes 5% of the smallest dimension of the
+          model (its minimum width, so the result does not depend on its orientation), as
+          in the paper's experiments.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="PatchIdArrayName" command="SetPatchIdArrayName"
+                            number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation short_help="Name of an optional cell array whose different values separate patches; empty = none.">
+          Edges between triangles of different values become feature curves too.
+        </Documentation>
+      </StringVectorProperty>
+      <IdTypeVectorProperty name="MaxNumberOfPoints" command="SetMaxNumberOfPoints"
+                            number_of_elements="1" default_values="500000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="16"/>
+        <Documentation short_help="Refinement stops at this many points and says so.">
+          A bound on the refinement: when reached, the mesh built so far is the output and
+          a warning says so (field data PointCapReached = 1).
+        </Documentation>
+      </IdTypeVectorProperty>
+      <IntVectorProperty name="GlobalDiskRefinement" command="SetGlobalDiskRefinement"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation short_help="Step 2(a) compares the largest triangle and ball over the whole mesh, as the paper states it.">
+          Off (default): the comparison is made around the vertex that fails the disk
+          condition, which refines where the failure is.
+        </Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Curves" index="1"/>
+      <OutputPort name="Protecting Balls" index="2"/>
+      <Hints>
+        <ShowInMenu category="Faithful"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="LipschitzChewMesher"
                  class="vtkLipschitzChewMesher"
                  label="Lipschitz Chew Mesher">

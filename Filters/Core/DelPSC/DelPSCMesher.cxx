@@ -129,7 +129,7 @@ public:
     auto start = std::chrono::steady_clock::now();
     // Valid input never needs balls this small (Lemma 5); curves that touch away from a
     // 0-face, or meet at an angle below about 0.1°, would shrink them without end.
-    this->Protection.Protect(this->Lambda, 1e-3 * this->Lambda);
+    this->Protection.Protect(this->Lambda, 1e-3 * this->Lambda, this->Parameters.MaxNumberOfPoints);
     this->Result.ProtectionSeconds = Seconds(start);
     this->Result.ProtectionRefinements = this->Protection.RefineBallCalls();
     start = std::chrono::steady_clock::now();

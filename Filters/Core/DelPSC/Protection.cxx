@@ -155,8 +155,8 @@ std::uint32_t CurveProtection::AddBall(const ProtectingBall& ball)
 {
   if (this->Pool.size() >= this->BallLimit)
   {
-    throw InputError{ "the feature curves need more than " + std::to_string(this->BallLimit) +
-      " protecting balls: lambda is too small for the model" };
+    throw InputError{ "protecting the feature curves takes more than " + std::to_string(this->BallLimit) +
+      " balls (the point cap): curves meet at tiny angles or run very close, or lambda is too small" };
   }
   const auto id = static_cast<std::uint32_t>(this->Pool.size());
   this->Pool.push_back(ball);
@@ -493,9 +493,10 @@ void CurveProtection::Separate()
   }
 }
 
-void CurveProtection::Protect(double lambda, double minimumRadius)
+void CurveProtection::Protect(double lambda, double minimumRadius, std::size_t maximumBalls)
 {
   this->MinimumRadius = minimumRadius;
+  this->BallLimit = maximumBalls;
   // Step 3 halves every vertex ball larger than λ and refines its neighbours; halving them
   // before step 2 covers the curves gives the same vertex balls and spares the neighbours.
   for (const std::uint32_t id : this->CornerBall)

@@ -70,7 +70,8 @@ public:
   /// 0-face), 2 (Cover every curve), 3 (refine balls larger than λ) and 4 (Separate).
   /// minimumRadius: a ball that small is not refined further (invalid input only: curves
   /// that touch away from a 0-face); such balls are counted in Unseparated().
-  void Protect(double lambda, double minimumRadius);
+  /// maximumBalls: more throw InputError (tiny input angles or lambda).
+  void Protect(double lambda, double minimumRadius, std::size_t maximumBalls = 5000000);
 
   /// RefineBall(b) followed by Separate: meshing step 2(a).
   /// False when the ball is already at the minimum radius (nothing changes).
