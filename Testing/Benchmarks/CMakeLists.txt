@@ -8,3 +8,8 @@ add_executable(BenchmarkChewMesher BenchmarkChewMesher.cxx)
 target_include_directories(BenchmarkChewMesher PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_link_libraries(BenchmarkChewMesher PRIVATE FaithfulCore CGAL::CGAL)
 target_compile_definitions(BenchmarkChewMesher PRIVATE "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")
+
+add_executable(BenchmarkDelPSC BenchmarkDelPSC.cxx)
+target_include_directories(BenchmarkDelPSC PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_link_libraries(BenchmarkDelPSC PRIVATE FaithfulCore CGAL::CGAL)
+target_compile_definitions(BenchmarkDelPSC PRIVATE "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")

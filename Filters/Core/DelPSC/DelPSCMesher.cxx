@@ -944,6 +944,11 @@ double DefaultLambda(const TriangleMesh& mesh)
 }
 } // namespace
 
+double DefaultDelPSCLambda(const TriangleMesh& mesh)
+{
+  return DefaultLambda(mesh);
+}
+
 DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::vector<std::uint32_t>& patchIds,
   const DelPSCParameters& parameters, const ProgressCallback& progress)
 {

@@ -71,6 +71,9 @@ struct DelPSCResult
   std::vector<std::string> Warnings;
 };
 
+/// The default λ of a model: 5% of its minimum width (of the next dimension when flat).
+double DefaultDelPSCLambda(const TriangleMesh& mesh);
+
 /// patchIds (one per triangle, may be empty) adds the edges between different given
 /// patches to the 1-faces. Throws InputError on unusable input, Aborted when progress
 /// returns false.
