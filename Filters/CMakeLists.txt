@@ -7,6 +7,6 @@ set(classes
 vtk_module_add_module(Faithful::Filters
   CLASSES ${classes}
   # Shared by the mesh-input filters; neither wrapped nor installed.
-  SOURCES vtkFaithfulMeshConversion.cxx
-  PRIVATE_HEADERS vtkFaithfulMeshConversion.h)
+  SOURCES vtkFaithfulFilterSupport.cxx
+  PRIVATE_HEADERS vtkFaithfulFilterSupport.h)
 vtk_module_link(Faithful::Filters PRIVATE Faithful::Core)

@@ -15,7 +15,7 @@
 #include "vtkPolyData.h"
 
 #include "DelPSC/DelPSCMesher.h"
-#include "vtkFaithfulMeshConversion.h"
+#include "vtkFaithfulFilterSupport.h"
 
 #include <cmath>
 #include <limits>
@@ -100,29 +100,12 @@ int vtkDelPSCMesher::RequestData(
     return this->GetAbortExecute() == 0;
   };
   faithful::DelPSCResult result;
-  try
+  if (!faithful::vtk::RunCore(this,
+        [&] { result = faithful::MeshPiecewiseSmoothComplex(mesh, patchIds, parameters, progress); }))
   {
-    result = faithful::MeshPiecewiseSmoothComplex(mesh, patchIds, parameters, progress);
-  }
-  catch (const faithful::Aborted&)
-  {
-    vtkWarningMacro("Aborted: the output is empty.");
     return 1;
   }
-  catch (const faithful::InputError& e)
-  {
-    vtkErrorMacro(<< e.Message);
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Meshing failed: " << e.what());
-    return 1;
-  }
-  for (const std::string& warning : result.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
+  faithful::vtk::ReportWarnings(this, result.Warnings);
   this->UsedLambda = result.Lambda;
 
   // Port 0: the mesh.

@@ -16,7 +16,7 @@
 #include "vtkStringArray.h"
 
 #include "LipschitzMesher/ChewMesher.h"
-#include "vtkFaithfulMeshConversion.h"
+#include "vtkFaithfulFilterSupport.h"
 
 #include <cmath>
 #include <limits>
@@ -82,8 +82,8 @@ int vtkLipschitzChewMesher::RequestData(
   };
 
   faithful::ChewResult result;
-  try
-  {
+  bool failed = false;
+  if (!faithful::vtk::RunCore(this, [&] {
     if (this->ImplicitFunction)
     {
       if (input && input->GetNumberOfPoints() > 0)
@@ -98,7 +98,8 @@ int vtkLipschitzChewMesher::RequestData(
       {
         vtkErrorMacro("SetBounds(xmin, xmax, ymin, ymax, zmin, zmax) must give the finite, "
                       "non-empty region that holds the implicit surface.");
-        return 1;
+        failed = true;
+        return;
       }
       vtkImplicitFunction* function = this->ImplicitFunction;
       result = faithful::MeshImplicitSurface(
@@ -116,7 +117,8 @@ int vtkLipschitzChewMesher::RequestData(
       {
         vtkErrorMacro("Nothing to mesh: give a closed triangle mesh on input port 0 or an "
                       "implicit function with SetImplicitFunction and SetBounds.");
-        return 1;
+        failed = true;
+        return;
       }
       if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
       {
@@ -127,30 +129,17 @@ int vtkLipschitzChewMesher::RequestData(
       if (!problem.empty())
       {
         vtkErrorMacro("Nothing to mesh: " << problem << ".");
-        return 1;
+        failed = true;
+        return;
       }
       result = faithful::MeshTriangleSurface(mesh, parameters, progress);
     }
-  }
-  catch (const faithful::Aborted&)
+      }) ||
+    failed)
   {
-    vtkWarningMacro("Aborted: the output is empty.");
     return 1;
   }
-  catch (const faithful::InputError& e)
-  {
-    vtkErrorMacro(<< e.Message);
-    return 1;
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Meshing failed: " << e.what());
-    return 1;
-  }
-  for (const std::string& warning : result.Warnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
+  faithful::vtk::ReportWarnings(this, result.Warnings);
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();

@@ -12,7 +12,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from plugin_test import CheckFailed, check, run  # noqa: E402
+from plugin_test import check, load_plugin, run  # noqa: E402
 
 
 def check_outputs(mesher, curves_expected, what):
@@ -38,14 +38,10 @@ def main(argv):
     if len(argv) < 2:
         sys.stderr.write("usage: pvbatch %s /path/to/FaithfulPlugin.so\n" % argv[0])
         return 2
-    from paraview.simple import Box, Cylinder, LoadPlugin
+    from paraview.simple import Box, Cylinder
 
     namespace = globals()
-    try:
-        LoadPlugin(argv[1], remote=False, ns=namespace)
-    except Exception as error:
-        raise CheckFailed("could not load the plugin %s: %s" % (argv[1], error))
-    check("DelPSCMesher" in namespace, "the plugin defines no DelPSCMesher")
+    load_plugin(argv, namespace, ("DelPSCMesher",))
     box = Box(registrationName="Box")
     on_box = namespace["DelPSCMesher"](registrationName="DelPSCBox", Input=box)
     points, balls = check_outputs(on_box, 12, "box")

@@ -14,7 +14,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from plugin_test import CheckFailed, check, run  # noqa: E402
+from plugin_test import check, load_plugin, run  # noqa: E402
 
 
 def check_mesh(mesh, what, tolerance=None):
@@ -37,15 +37,10 @@ def main(argv):
     if len(argv) < 2:
         sys.stderr.write("usage: pvbatch %s /path/to/FaithfulPlugin.so\n" % argv[0])
         return 2
-    from paraview.simple import LoadPlugin, Sphere, servermanager
+    from paraview.simple import Sphere, servermanager
 
     namespace = globals()
-    try:
-        LoadPlugin(argv[1], remote=False, ns=namespace)
-    except Exception as error:
-        raise CheckFailed("could not load the plugin %s: %s" % (argv[1], error))
-    for name in ("LipschitzChewMesher", "LipschitzChewImplicitMesher"):
-        check(name in namespace, "the plugin defines no %s" % name)
+    load_plugin(argv, namespace, ("LipschitzChewMesher", "LipschitzChewImplicitMesher"))
 
     source = namespace["LipschitzChewImplicitMesher"](registrationName="ChewSphere")
     source.Surface = "Sphere"

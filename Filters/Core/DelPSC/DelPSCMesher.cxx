@@ -574,22 +574,6 @@ private:
     this->Dirty.clear();
   }
 
-  /// The label (2-face) of the farthest crossing of a facet's dual edge.
-  static std::uint32_t FarthestPart(const RestrictedFacet& facet)
-  {
-    std::uint32_t label = 0;
-    double farthest = -std::numeric_limits<double>::infinity();
-    for (const auto& part : facet.Parts)
-    {
-      if (part.SquaredRadius > farthest)
-      {
-        farthest = part.SquaredRadius;
-        label = part.Label;
-      }
-    }
-    return label;
-  }
-
   std::uint32_t LargestBall() const
   {
     std::uint32_t largest = NoBall;
@@ -646,7 +630,7 @@ private:
     }
     const double d2 = ball == NoBall ? -std::numeric_limits<double>::infinity() : balls[ball].Radius * balls[ball].Radius;
     if (haveFacet && d1 > d2 && d1 > this->MinimumSize * this->MinimumSize &&
-      this->InsertSurfacePoint(worst.Center, FarthestPart(worst), v->cell()))
+      this->InsertSurfacePoint(worst.Center, worst.FarthestLabel(), v->cell()))
     {
       ++this->Result.DiskInsertions;
       return true;
@@ -707,7 +691,6 @@ private:
     const double area = this->Oracle.Area();
     const double expected = std::max(1.0, 2.0 * area / (this->Lambda * this->Lambda));
     const std::size_t iterationLimit = 20 * this->Parameters.MaxNumberOfPoints + 1000;
-    std::set<std::uint32_t> stuck;
     for (std::size_t iteration = 0; iteration < iterationLimit; ++iteration)
     {
       this->ProcessDirty();
@@ -726,24 +709,15 @@ private:
           ") was reached before the disk condition and the size bound held; the mesh is what was built");
         return;
       }
-      if (!this->DiskBad.empty())
+      // Steps 2(a) and 2(b): D1/D2 failures first. A vertex whose repair changes nothing
+      // waits until its umbrella changes (it is then dirty again).
+      const bool disk = !this->DiskBad.empty();
+      std::set<std::uint32_t>& bad = disk ? this->DiskBad : this->SeparationBad;
+      if (!bad.empty())
       {
-        const std::uint32_t p = *this->DiskBad.begin();
-        this->DiskBad.erase(this->DiskBad.begin());
-        if (!this->ResolveDisk(p))
-        {
-          stuck.insert(p);
-        }
-        continue;
-      }
-      if (!this->SeparationBad.empty())
-      {
-        const std::uint32_t p = *this->SeparationBad.begin();
-        this->SeparationBad.erase(this->SeparationBad.begin());
-        if (!this->ResolveSeparation(p))
-        {
-          stuck.insert(p);
-        }
+        const std::uint32_t p = *bad.begin();
+        bad.erase(bad.begin());
+        disk ? this->ResolveDisk(p) : this->ResolveSeparation(p);
         continue;
       }
       // Step 2(c).
@@ -753,7 +727,7 @@ private:
       {
         return;
       }
-      if (this->InsertSurfacePoint(facet.Center, FarthestPart(facet), this->Refinement.Hint(key)))
+      if (this->InsertSurfacePoint(facet.Center, facet.FarthestLabel(), this->Refinement.Hint(key)))
       {
         ++this->Result.SizeInsertions;
       }

@@ -180,6 +180,21 @@ public:
       double SquaredRadius;
     };
     std::vector<PartBall> Parts;
+    /// The label of the farthest crossing (0 when unlabeled).
+    std::uint32_t FarthestLabel() const
+    {
+      std::uint32_t label = 0;
+      double farthest = -std::numeric_limits<double>::infinity();
+      for (const PartBall& part : this->Parts)
+      {
+        if (part.SquaredRadius > farthest)
+        {
+          farthest = part.SquaredRadius;
+          label = part.Label;
+        }
+      }
+      return label;
+    }
     bool OnPart(std::uint32_t label) const
     {
       for (const PartBall& part : this->Parts)
@@ -465,17 +480,7 @@ public:
       result.Mesh.Triangles.push_back(triangle);
       result.BallRadius.push_back(std::sqrt(std::max(0.0, facet.SquaredRadius)));
       result.BallCenter.push_back(facet.Center);
-      std::uint32_t label = 0;
-      double farthest = -std::numeric_limits<double>::infinity();
-      for (const auto& part : facet.Parts)
-      {
-        if (part.SquaredRadius > farthest)
-        {
-          farthest = part.SquaredRadius;
-          label = part.Label;
-        }
-      }
-      result.Label.push_back(label);
+      result.Label.push_back(facet.FarthestLabel());
     }
     std::vector<std::uint32_t> component;
     OrientConsistently(result.Mesh.Triangles, component);

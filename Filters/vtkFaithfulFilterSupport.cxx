@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "vtkFaithfulMeshConversion.h"
+#include "vtkFaithfulFilterSupport.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -7,6 +7,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkObject.h"
+#include "vtkSetGet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
@@ -108,6 +110,36 @@ void FromTriangleMesh(const TriangleMesh& mesh, vtkPolyData* output)
   }
   output->SetPoints(points);
   output->SetPolys(polys);
+}
+
+bool RunCore(vtkObject* self, const std::function<void()>& work)
+{
+  try
+  {
+    work();
+    return true;
+  }
+  catch (const faithful::Aborted&)
+  {
+    vtkWarningWithObjectMacro(self, "Aborted: the output is empty.");
+  }
+  catch (const faithful::InputError& e)
+  {
+    vtkErrorWithObjectMacro(self, << e.Message);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorWithObjectMacro(self, "The core failed: " << e.what());
+  }
+  return false;
+}
+
+void ReportWarnings(vtkObject* self, const std::vector<std::string>& warnings)
+{
+  for (const std::string& warning : warnings)
+  {
+    vtkWarningWithObjectMacro(self, << warning);
+  }
 }
 
 void AddFieldValue(vtkPolyData* output, const char* name, double value)

@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Private to the filters (not wrapped, not installed): vtkPolyData surfaces to and from the
-// cores' TriangleMesh, shared by the mesh-input filters.
-#ifndef vtkFaithfulMeshConversion_h
-#define vtkFaithfulMeshConversion_h
+// Private to the filters (not wrapped, not installed): what they share — vtkPolyData
+// surfaces to and from the cores' TriangleMesh, running a core with its exceptions turned
+// into VTK errors and warnings, field values.
+#ifndef vtkFaithfulFilterSupport_h
+#define vtkFaithfulFilterSupport_h
 
 #include "Common/TriangleMesh.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
+class vtkObject;
 class vtkPolyData;
 
 namespace faithful
@@ -25,6 +28,13 @@ std::string ToTriangleMesh(vtkPolyData* input, TriangleMesh& mesh, const std::st
 
 /// Points (double precision) and triangles of a TriangleMesh into output.
 void FromTriangleMesh(const TriangleMesh& mesh, vtkPolyData* output);
+
+/// Runs a core: Aborted becomes a warning, InputError and other exceptions errors of self.
+/// True when the work completed.
+bool RunCore(vtkObject* self, const std::function<void()>& work);
+
+/// The core's warnings as warnings of self.
+void ReportWarnings(vtkObject* self, const std::vector<std::string>& warnings);
 
 /// A one-value double array in the output's field data.
 void AddFieldValue(vtkPolyData* output, const char* name, double value);
