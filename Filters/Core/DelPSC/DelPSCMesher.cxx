@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <future>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -1041,13 +1042,18 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
     result.Warnings.push_back("the input has " + std::to_string(topology.NonManifoldVertices) +
       " non-manifold vertices: they become corners of the complex");
   }
-  const std::size_t crossings = CountSelfIntersections(mesh, 1000);
-  if (crossings > 0)
-  {
-    result.Warnings.push_back("the input intersects itself (" + std::to_string(crossings) + (crossings >= 1000 ? "+" : "") +
-      " pairs of triangles): it is not a piecewise smooth complex; where its sheets cross the disk condition "
-      "cannot hold and the mesh is refined there only down to lambda/200");
-  }
+  // On the other core while the model is protected and meshed (it only reads the mesh; an
+  // exception on the way out waits for it in the future's destructor, before mesh goes).
+  std::future<std::size_t> crossings =
+    std::async(std::launch::async, [&mesh] { return CountSelfIntersections(mesh, 1000); });
+  auto reportCrossings = [&result](std::size_t count) {
+    if (count > 0)
+    {
+      result.Warnings.push_back("the input intersects itself (" + std::to_string(count) + (count >= 1000 ? "+" : "") +
+        " pairs of triangles): it is not a piecewise smooth complex; where its sheets cross the disk condition "
+        "cannot hold and the mesh is refined there only down to lambda/200");
+    }
+  };
   result.Complex = ExtractPiecewiseSmoothComplex(mesh, parameters.FeatureAngle, keptPatchIds);
   const double lambda = parameters.Lambda > 0.0 ? parameters.Lambda * scale : DefaultLambda(mesh);
   if (lambda < 1e-4)
@@ -1056,8 +1062,11 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
                       "before; choose a larger lambda" };
   }
   result.Lambda = lambda / scale;
-  Mesher mesher(mesh, result.Complex, parameters, lambda, progress, result);
-  mesher.Run();
+  {
+    Mesher mesher(mesh, result.Complex, parameters, lambda, progress, result);
+    mesher.Run();
+  }
+  reportCrossings(crossings.get());
   for (Vec3& p : result.Mesh.Points)
   {
     p = p / scale + middle;
