@@ -202,7 +202,15 @@ void ExpectFaithful(const DelPSCResult& r, const TriangleMesh& input)
   const MeshTopology in = AnalyzeTopology(input.Triangles);
   EXPECT_EQ(r.DiskViolations, 0u);
   EXPECT_FALSE(r.PointCapReached);
-  EXPECT_EQ(r.Topology.NonManifoldEdges, in.NonManifoldEdges > 0 ? r.Topology.NonManifoldEdges : 0u);
+  // Non-manifold edges exactly where the input has them (its fins), as chains of edges.
+  if (in.NonManifoldEdges == 0)
+  {
+    EXPECT_EQ(r.Topology.NonManifoldEdges, 0u);
+  }
+  else
+  {
+    EXPECT_GT(r.Topology.NonManifoldEdges, 0u);
+  }
   EXPECT_EQ(r.Topology.NonManifoldVertices, 0u);
   EXPECT_EQ(r.Topology.BoundaryEdges > 0, in.BoundaryEdges > 0);
   EXPECT_EQ(r.Topology.EulerCharacteristic, in.EulerCharacteristic);
@@ -350,12 +358,12 @@ TEST(DelPSC, SmallerLambdaConverges)
 
 TEST(DelPSC, InvariantUnderSimilarity)
 {
-  const TriangleMesh cube = test::Cylinder(48, 6);
-  const DelPSCResult reference = MeshPiecewiseSmoothComplex(cube, {}, DelPSCParameters(), nullptr);
+  const TriangleMesh cylinder = test::Cylinder(48, 6);
+  const DelPSCResult reference = MeshPiecewiseSmoothComplex(cylinder, {}, DelPSCParameters(), nullptr);
   const Eigen::Matrix3d rotation = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   for (double scale : { 1e-3, 1e3 })
   {
-    TriangleMesh moved = cube;
+    TriangleMesh moved = cylinder;
     for (Vec3& p : moved.Points)
     {
       p = scale * (rotation * p) + Vec3(5, -7, 11) * scale;

@@ -62,8 +62,13 @@ LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>
   }
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  std::vector<std::uint32_t> degree(ids.size(), 0), parent(ids.size()), edgeCount(ids.size(), 0);
+  // Called for every vertex whose umbrella changed: scratch buffers, not allocations.
+  thread_local std::vector<std::uint32_t> degree, parent, vertices, ones;
+  degree.assign(ids.size(), 0);
+  parent.resize(ids.size());
   std::iota(parent.begin(), parent.end(), 0u);
+  vertices.assign(ids.size(), 0);
+  ones.assign(ids.size(), 0);
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x)
     {
@@ -82,7 +87,6 @@ LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>
     parent[find(i)] = find(j);
   }
   LinkShape shape;
-  std::vector<std::uint32_t> vertices(ids.size(), 0), ones(ids.size(), 0);
   for (std::uint32_t i = 0; i < ids.size(); ++i)
   {
     shape.Simple = shape.Simple && degree[i] <= 2;
@@ -229,25 +233,22 @@ private:
     }
   }
 
-  /// The 2-faces a vertex lies on, with the umbrella expected in each.
-  void ExpectedAt(const VertexLabel& label, std::vector<Expected>& out) const
+  /// The 2-faces a vertex lies on, with the umbrella expected in each (none for the
+  /// bounding points).
+  const std::vector<Expected>& ExpectedAt(const VertexLabel& label)
   {
-    out.clear();
     if (label.Dimension == 2)
     {
       LinkShape disk;
       disk.Components = 1;
       disk.Cycles = 1;
-      out.push_back({ label.Face, disk });
+      this->SurfaceExpected.assign(1, { label.Face, disk });
+      return this->SurfaceExpected;
     }
-    else if (label.Dimension == 1)
-    {
-      out = this->CurveExpected[label.Face];
-    }
-    else if (label.Dimension == 0)
-    {
-      out = this->CornerExpected[label.Face];
-    }
+    static const std::vector<Expected> none;
+    return label.Dimension == 1 ? this->CurveExpected[label.Face]
+      : label.Dimension == 0    ? this->CornerExpected[label.Face]
+                                : none;
   }
 
   bool InPatch(const VertexLabel& label, std::uint32_t patch) const
@@ -478,10 +479,10 @@ private:
       return Violation::None;
     }
     this->Refinement.Around(v, this->Umbrella);
-    this->ExpectedAt(label, this->ExpectedHere);
+    const std::vector<Expected>& expectedHere = this->ExpectedAt(label);
     Violation found = Violation::None;
     double worst = -std::numeric_limits<double>::infinity();
-    for (const Expected& expected : this->ExpectedHere)
+    for (const Expected& expected : expectedHere)
     {
       this->Link.clear();
       for (const auto& [key, facet] : this->Umbrella)
@@ -815,7 +816,7 @@ private:
   std::set<std::uint32_t> HiddenBalls;
   std::set<std::uint32_t> Dirty, DiskBad, SeparationBad;
   std::vector<std::pair<FacetKey, const RestrictedFacet*>> Umbrella;
-  std::vector<Expected> ExpectedHere;
+  std::vector<Expected> SurfaceExpected; ///< scratch of ExpectedAt
   std::vector<std::pair<std::uint32_t, std::uint32_t>> Link;
 };
 
@@ -860,19 +861,21 @@ double MinimumWidth(const TriangleMesh& mesh, const PointList<3>& normals, const
     }
   double best = std::numeric_limits<double>::infinity();
   direction = Vec3::UnitX();
-  for (const Vec3& c : candidates)
-  {
+  // True when the direction c (made admissible) is narrower than the best so far.
+  auto tryDirection = [&](const Vec3& c) {
     const Vec3 n = admissible(c);
-    if (n.squaredNorm() == 0.0)
-    {
-      continue;
-    }
-    const double w = Extent(mesh.Points, n);
+    const double w = n.squaredNorm() > 0.0 ? Extent(mesh.Points, n) : best;
     if (w < best)
     {
       best = w;
       direction = n;
+      return true;
     }
+    return false;
+  };
+  for (const Vec3& c : candidates)
+  {
+    tryDirection(c);
   }
   for (double step = 0.05; step > 1e-10;)
   {
@@ -880,18 +883,7 @@ double MinimumWidth(const TriangleMesh& mesh, const PointList<3>& normals, const
     bool improved = false;
     for (const Vec3& d : { u, Vec3(-u), v, Vec3(-v) })
     {
-      const Vec3 n = admissible(direction + step * d);
-      if (n.squaredNorm() == 0.0)
-      {
-        continue;
-      }
-      const double w = Extent(mesh.Points, n);
-      if (w < best)
-      {
-        best = w;
-        direction = n;
-        improved = true;
-      }
+      improved = tryDirection(direction + step * d) || improved;
     }
     step = improved ? step : step * 0.5;
   }
