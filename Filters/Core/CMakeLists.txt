@@ -11,12 +11,15 @@ add_library(FaithfulCore
   LipschitzMesher/ChewMesher.cxx
   CenterPoints/CenterPointEstimator.cxx
   CenterPoints/CenterPointEstimator2.cxx
+  CenterPoints/CenterPointEstimator3.cxx
   CenterPoints/Pruning.cxx
   DelPSC/PiecewiseSmoothComplex.cxx
   DelPSC/Protection.cxx
   DelPSC/DelPSCMesher.cxx
   CurveReconstruction/NNCrust.cxx
-  CurveReconstruction/NoisyCurveReconstruction.cxx)
+  CurveReconstruction/NoisyCurveReconstruction.cxx
+  SurfaceReconstruction/Cocone.cxx
+  SurfaceReconstruction/NoisySurfaceReconstruction.cxx)
 add_library(Faithful::Core ALIAS FaithfulCore)
 set_target_properties(FaithfulCore PROPERTIES
   EXPORT_NAME Core

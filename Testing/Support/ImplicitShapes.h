@@ -7,6 +7,8 @@
 #include "RestrictedDelaunay/SurfaceOracle.h"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -83,5 +85,35 @@ inline ImplicitShape BlockWithTwoHoles()
   box.Low = Vec3(-1.2, -0.7, -0.45);
   box.High = -box.Low;
   return { "block-2-holes", f, box, -2, 0.0, {} };
+}
+
+/// A row of `count` tori (major 1, minor 0.35) in the plane z = 0 whose rings touch,
+/// blended by a smooth minimum: one smooth closed surface of genus `count`.
+inline ImplicitShape TorusChain(int count)
+{
+  constexpr double major = 1.0;
+  constexpr double minor = 0.35;
+  constexpr double blend = 0.08;
+  auto f = [count](const Vec3& p) {
+    double sum = 0.0;
+    double nearest = std::numeric_limits<double>::infinity();
+    std::array<double, 8> values{};
+    for (int i = 0; i < count; ++i)
+    {
+      const double x = p.x() - 2.0 * major * (i - 0.5 * (count - 1));
+      values[i] = std::hypot(std::hypot(x, p.y()) - major, p.z()) - minor;
+      nearest = std::min(nearest, values[i]);
+    }
+    // Smooth minimum -blend * log(sum exp(-value / blend)), shifted for stability.
+    for (int i = 0; i < count; ++i)
+    {
+      sum += std::exp(-(values[i] - nearest) / blend);
+    }
+    return nearest - blend * std::log(sum);
+  };
+  Box3 box;
+  box.High = Vec3(count * major + minor + 0.3, major + minor + 0.3, minor + 0.3);
+  box.Low = -box.High;
+  return { "torus-chain-" + std::to_string(count), f, box, 2 - 2 * count, 0.0, {} };
 }
 } // namespace faithful::test

@@ -14,6 +14,7 @@
 #include "Common/Geometry.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace faithful
@@ -33,8 +34,19 @@ struct CenterPointParameters
   /// not met below it (noise too large for Rho), the radius with the largest
   /// radius/width ratio seen is used and the centre is flagged as not converged.
   double MaxCoarseRadius = 1.0;
+  /// coarse(s) also stops after this many growth steps without a better radius/width
+  /// ratio (a surface bending out of the slab lowers it only slowly).
+  int CoarsePatience = 1000;
   /// refined(s) is searched within this angle (radians) of the slab normal (thesis: pi/10).
   double MaxTilt = 0.31415926535897931;
+  /// Surfaces: coarse(s) starts at r_s = radius(initial(s))^Gamma (feature-size units) and
+  /// the refined tube has radius r_s / 4 (section 5.1; the thesis asks 0 < Gamma <= 1/8).
+  /// Curves use the chapter-3 rule (sqrt) and ignore it.
+  double Gamma = 0.5;
+  /// Beyond the thesis (chapter 6): slabs and cylinders hold all samples but this
+  /// fraction, half trimmed at each side (0 = the thesis's bounded-noise model).
+  /// Surfaces only.
+  double TrimmingFraction = 0.0;
   /// Worker threads (0 = all cores).
   unsigned Threads = 0;
 };
@@ -60,6 +72,30 @@ struct CenterPoint
   std::uint32_t RefinedCount = 0;
 };
 
+/// The search structures over a sample set, built once, for estimating the centre points
+/// of any subset of the samples (the surface pipeline estimates only the samples that
+/// pruning reaches). Estimate() is parallel; the object is not copied.
+template <int D>
+class CenterPointEstimator
+{
+public:
+  CenterPointEstimator(const PointList<D>& samples, const CenterPointParameters& parameters);
+  ~CenterPointEstimator();
+  CenterPointEstimator(const CenterPointEstimator&) = delete;
+  CenterPointEstimator& operator=(const CenterPointEstimator&) = delete;
+
+  /// Centre points of samples[ids[k]] into result[k] (input units). Throws Aborted.
+  std::vector<CenterPoint<D>> Estimate(const std::vector<std::uint32_t>& ids,
+    const ProgressCallback& progress = nullptr, double progressBegin = 0.0,
+    double progressEnd = 1.0) const;
+
+  std::size_t InitialCount() const;
+
+private:
+  struct Structures;
+  std::unique_ptr<Structures> Data;
+};
+
 /// Number of samples that define initial(s) for n samples in dimension D.
 std::size_t InitialNeighbourCount(std::size_t n, int dimension, double omega);
 
@@ -71,4 +107,8 @@ std::vector<CenterPoint<D>> EstimateCenterPoints(const PointList<D>& samples,
 
 extern template std::vector<CenterPoint<2>> EstimateCenterPoints<2>(const PointList<2>&,
   const CenterPointParameters&, const ProgressCallback&, double, double);
+extern template std::vector<CenterPoint<3>> EstimateCenterPoints<3>(const PointList<3>&,
+  const CenterPointParameters&, const ProgressCallback&, double, double);
+extern template class CenterPointEstimator<2>;
+extern template class CenterPointEstimator<3>;
 } // namespace faithful

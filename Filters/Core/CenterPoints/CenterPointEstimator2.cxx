@@ -28,7 +28,7 @@ double InitialRadius<2>(double nearestRadius, const CenterPointParameters&)
 template <>
 struct NeighbourhoodIndex<2> : HullTree2
 {
-  explicit NeighbourhoodIndex(const PointList<2>& samples)
+  NeighbourhoodIndex(const PointList<2>& samples, const CenterPointParameters&)
     : HullTree2(samples)
   {
   }
@@ -181,6 +181,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
 }
 } // namespace detail
 
+template class CenterPointEstimator<2>;
 template std::vector<CenterPoint<2>> EstimateCenterPoints<2>(const PointList<2>&,
   const CenterPointParameters&, const ProgressCallback&, double, double);
 } // namespace faithful

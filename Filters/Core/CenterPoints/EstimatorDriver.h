@@ -2,7 +2,7 @@
 // The dimension-independent part of point estimation: initial and coarse neighbourhoods
 // and the parallel loop. Included only by the per-dimension translation units
 // (CenterPointEstimator2.cxx, ...), which provide the geometry that differs with D:
-//   NeighbourhoodIndex<D>   search structure over the samples (2D: HullTree2);
+//   NeighbourhoodIndex<D>   search structure over the samples (2D: HullTree2, 3D: k-d tree);
 //   InitialRadius<D>        radius of initial(s) from the k-nearest radius;
 //   DiskSlab<D>             thinnest slab holding the samples in a disk (ball);
 //   RefineNeighbourhood<D>  refined(s) and its centre.
@@ -117,6 +117,7 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
   double bestRadius = radius;
   Slab<D> bestSlab;
   point.CoarseConverged = false;
+  int stale = 0;
   // Growth by CoarseGrowth from smallestRadius reaches any MaxCoarseRadius in far fewer
   // steps than this; the bound only guards against a non-terminating loop.
   for (int step = 0; step < 10000; ++step)
@@ -128,6 +129,7 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
       const double ratio = width > 0.0 ? radius / width : std::numeric_limits<double>::infinity();
       if (ratio > bestRatio)
       {
+        stale = 0;
         bestRatio = ratio;
         bestRadius = radius;
         bestSlab = slab;
@@ -140,7 +142,7 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
       }
       // Past its peak the ratio falls like 1/radius (the curve bends out of the strip):
       // once it is below half the best, growing further cannot meet the rule.
-      if (ratio < 0.5 * bestRatio)
+      if (ratio < 0.5 * bestRatio || stale++ >= parameters.CoarsePatience)
       {
         break;
       }
@@ -166,46 +168,85 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
   RefineNeighbourhood<D>(index, origin, parameters, point);
 }
 
+} // namespace detail
+
 template <int D>
-std::vector<CenterPoint<D>> Estimate(const PointList<D>& samples,
-  const CenterPointParameters& parameters, const ProgressCallback& progress, double progressBegin,
-  double progressEnd)
+struct CenterPointEstimator<D>::Structures
 {
-  std::vector<CenterPoint<D>> result(samples.size());
-  if (samples.empty())
+  Structures(const PointList<D>& samples, const CenterPointParameters& parameters)
+    : Samples(samples)
+    , Parameters(parameters)
+    , Tree(samples)
+    , Index(samples, parameters)
+    , InitialCount(std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega)))
+    // About 16 sparse neighbours per guess.
+    , Sparse(samples, InitialCount / 16)
+  {
+  }
+  const PointList<D>& Samples;
+  CenterPointParameters Parameters;
+  KdTree<D> Tree;
+  detail::NeighbourhoodIndex<D> Index;
+  std::size_t InitialCount;
+  detail::SparseSample<D> Sparse;
+};
+
+template <int D>
+CenterPointEstimator<D>::CenterPointEstimator(const PointList<D>& samples, const CenterPointParameters& parameters)
+  : Data(samples.empty() ? nullptr : std::make_unique<Structures>(samples, parameters))
+{
+}
+
+template <int D>
+CenterPointEstimator<D>::~CenterPointEstimator() = default;
+
+template <int D>
+std::size_t CenterPointEstimator<D>::InitialCount() const
+{
+  return this->Data ? this->Data->InitialCount : 0;
+}
+
+template <int D>
+std::vector<CenterPoint<D>> CenterPointEstimator<D>::Estimate(const std::vector<std::uint32_t>& ids,
+  const ProgressCallback& progress, double progressBegin, double progressEnd) const
+{
+  std::vector<CenterPoint<D>> result(ids.size());
+  if (!this->Data || ids.empty())
   {
     return result;
   }
-  const KdTree<D> tree(samples);
-  const NeighbourhoodIndex<D> index(samples);
-  const std::size_t initialCount =
-    std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega));
-  // About 16 sparse neighbours per guess.
-  const SparseSample<D> sparse(samples, initialCount / 16);
-  const double unit = parameters.FeatureSize;
+  const Structures& data = *this->Data;
+  const double unit = data.Parameters.FeatureSize;
   ParallelFor(
-    samples.size(),
-    [&](std::size_t s) {
-      CenterPoint<D>& point = result[s];
-      EstimateOne<D>(tree, sparse, index, samples, s, initialCount, parameters, point);
+    ids.size(),
+    [&](std::size_t k) {
+      const std::size_t s = ids[k];
+      CenterPoint<D>& point = result[k];
+      detail::EstimateOne<D>(data.Tree, data.Sparse, data.Index, data.Samples, s, data.InitialCount,
+        data.Parameters, point);
       // Back to input units.
-      point.Center = samples[s] + unit * point.Center;
+      point.Center = data.Samples[s] + unit * point.Center;
       point.InitialRadius *= unit;
       point.CoarseRadius *= unit;
       point.CoarseWidth *= unit;
       point.Width *= unit;
       point.Height *= unit;
     },
-    progress, progressBegin, progressEnd, parameters.Threads);
+    progress, progressBegin, progressEnd, data.Parameters.Threads);
   return result;
 }
-} // namespace detail
+
 
 template <int D>
 std::vector<CenterPoint<D>> EstimateCenterPoints(const PointList<D>& samples,
   const CenterPointParameters& parameters, const ProgressCallback& progress, double progressBegin,
   double progressEnd)
 {
-  return detail::Estimate<D>(samples, parameters, progress, progressBegin, progressEnd);
+  std::vector<std::uint32_t> all(samples.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+  {
+    all[i] = static_cast<std::uint32_t>(i);
+  }
+  return CenterPointEstimator<D>(samples, parameters).Estimate(all, progress, progressBegin, progressEnd);
 }
 } // namespace faithful

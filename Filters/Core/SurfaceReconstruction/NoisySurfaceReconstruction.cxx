@@ -1,0 +1,366 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
+
+#include "CenterPoints/Pruning.h"
+#include "Common/KdTree.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+namespace faithful
+{
+SurfaceReconstructionParameters::SurfaceReconstructionParameters()
+{
+  // Measured defaults (README, "vtkCoconeNoisySurface"): ln^2 n samples in initial(p),
+  // Gamma = 1/2 and Rho = 3. The thesis's Gamma <= 1/8 and Rho >= 20 start coarse(p) at
+  // a large fraction of the feature size and never meet the Rho rule at real n (with
+  // Rho = 5 and noise 0.5% of the diagonal, no coarse ball of a unit sphere does).
+  this->Estimation.FeatureSize = 0.0;
+  this->Estimation.Omega = 2.0;
+  this->Estimation.Gamma = 0.5;
+  this->Estimation.Rho = 3.0;
+  this->Estimation.CoarseGrowth = 1.25;
+  this->Estimation.MaxCoarseRadius = 0.5;
+  this->Estimation.CoarsePatience = 3;
+}
+
+namespace
+{
+struct Pruned
+{
+  std::vector<CenterPoint<3>> Centers;
+  std::vector<std::uint32_t> CenterSample;
+  std::vector<char> Selected;
+  std::size_t SelectedCount = 0;
+  double RadiusMin = std::numeric_limits<double>::infinity();
+  double RadiusMax = 0.0;
+};
+
+/// The "arbitrary order" of the pruning scan: a fixed pseudo-random permutation, so that
+/// the lazy scan's parallel batches rarely hold two samples of one pruning ball.
+std::vector<std::uint32_t> ScanOrder(std::size_t n)
+{
+  std::vector<std::uint32_t> order(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    order[i] = static_cast<std::uint32_t>(i);
+  }
+  std::mt19937_64 random(0x5eed);
+  for (std::size_t i = n; i > 1; --i)
+  {
+    std::swap(order[i - 1], order[random() % i]);
+  }
+  return order;
+}
+
+double PruningRadius(const CenterPoint<3>& c, double unit, const SurfaceReconstructionParameters& parameters)
+{
+  return unit * parameters.PruningScale * std::pow(c.InitialRadius / unit, parameters.PruningExponent);
+}
+
+Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstructionParameters& parameters,
+  double unit, const ProgressCallback& progress, double progressBegin, double progressEnd)
+{
+  Pruned result;
+  CenterPointParameters estimation = parameters.Estimation;
+  estimation.FeatureSize = unit;
+  const CenterPointEstimator<3> estimator(samples, estimation);
+  const std::vector<std::uint32_t> order = ScanOrder(samples.size());
+  auto noteRadius = [&](double r) {
+    result.RadiusMin = std::min(result.RadiusMin, r);
+    result.RadiusMax = std::max(result.RadiusMax, r);
+  };
+  if (parameters.EstimateAllCenters)
+  {
+    // The thesis: every centre, then the scan over centres.
+    result.Centers = estimator.Estimate(order, progress, progressBegin, progressEnd);
+    result.CenterSample = order;
+    const std::size_t n = result.Centers.size();
+    PointList<3> centers(n);
+    std::vector<double> keys(n);
+    std::vector<double> radii(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      centers[i] = result.Centers[i].Center;
+      keys[i] = -static_cast<double>(i);
+      radii[i] = PruningRadius(result.Centers[i], unit, parameters);
+    }
+    const PruningResult pruning = PruneCenterPoints<3>(centers, keys, radii);
+    result.Selected.assign(n, 0);
+    for (const std::uint32_t s : pruning.Selected)
+    {
+      result.Selected[s] = 1;
+      noteRadius(radii[s]);
+    }
+    result.SelectedCount = pruning.Selected.size();
+    return result;
+  }
+  // Lazy: batches of not yet deleted samples are estimated in parallel, then selected in
+  // scan order (one deleted by an earlier selection of its batch is kept as unselected).
+  const KdTree<3> tree(samples);
+  std::vector<char> deleted(samples.size(), 0);
+  std::vector<std::uint32_t> batch;
+  std::vector<std::uint32_t> near;
+  constexpr std::size_t batchSize = 256;
+  std::size_t cursor = 0;
+  while (cursor < order.size())
+  {
+    batch.clear();
+    while (cursor < order.size() && batch.size() < batchSize)
+    {
+      if (!deleted[order[cursor]])
+      {
+        batch.push_back(order[cursor]);
+      }
+      ++cursor;
+    }
+    if (batch.empty())
+    {
+      break;
+    }
+    const std::vector<CenterPoint<3>> centers = estimator.Estimate(batch);
+    for (std::size_t k = 0; k < batch.size(); ++k)
+    {
+      const std::uint32_t s = batch[k];
+      const bool select = !deleted[s];
+      result.Centers.push_back(centers[k]);
+      result.CenterSample.push_back(s);
+      result.Selected.push_back(select ? 1 : 0);
+      if (!select)
+      {
+        continue;
+      }
+      ++result.SelectedCount;
+      deleted[s] = 1;
+      const double radius = PruningRadius(centers[k], unit, parameters);
+      noteRadius(radius);
+      tree.WithinRadius(centers[k].Center, radius, near);
+      for (const std::uint32_t u : near)
+      {
+        deleted[u] = 1;
+      }
+    }
+    if (progress &&
+      !progress(progressBegin + (progressEnd - progressBegin) * cursor / static_cast<double>(order.size())))
+    {
+      throw Aborted{};
+    }
+  }
+  return result;
+}
+
+PointList<3> Subsample(const PointList<3>& samples, std::size_t limit)
+{
+  if (samples.size() <= limit)
+  {
+    return samples;
+  }
+  PointList<3> subset;
+  const std::size_t stride = (samples.size() + limit - 1) / limit;
+  for (std::size_t i = 0; i < samples.size(); i += stride)
+  {
+    subset.push_back(samples[i]);
+  }
+  return subset;
+}
+} // namespace
+
+double EstimateSurfaceFeatureSize(const PointList<3>& allSamples,
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress,
+  double progressBegin, double progressEnd)
+{
+  const PointList<3> samples =
+    Subsample(allSamples, std::max<std::size_t>(1000, parameters.FeatureSizeSampleLimit));
+  Vec3 centroid = Vec3::Zero();
+  for (const Vec3& p : samples)
+  {
+    centroid += p;
+  }
+  centroid /= static_cast<double>(samples.size());
+  double spread = 0.0;
+  for (const Vec3& p : samples)
+  {
+    spread += (p - centroid).squaredNorm();
+  }
+  double unit = 0.5 * std::sqrt(spread / samples.size());
+  if (!(unit > 0.0))
+  {
+    return 1.0; // every sample coincides: any unit gives the same (empty) surface
+  }
+  const int rounds = std::max(1, parameters.FeatureSizeIterations);
+  for (int round = 0; round < rounds; ++round)
+  {
+    const double span = (progressEnd - progressBegin) / rounds;
+    const double begin = progressBegin + round * span;
+    const Pruned pilot = EstimateAndPrune(samples, parameters, unit, progress, begin, begin + 0.8 * span);
+    PointList<3> points;
+    PointList<3> normals;
+    for (std::size_t i = 0; i < pilot.Centers.size(); ++i)
+    {
+      if (pilot.Selected[i])
+      {
+        points.push_back(pilot.Centers[i].Center);
+        normals.push_back(pilot.Centers[i].Normal);
+      }
+    }
+    if (points.size() < 10)
+    {
+      break;
+    }
+    std::vector<double> poles = PoleDistances(points, normals);
+    poles.erase(std::remove_if(poles.begin(), poles.end(), [](double d) { return !std::isfinite(d); }),
+      poles.end());
+    if (poles.size() < 10)
+    {
+      break;
+    }
+    const std::size_t decile = poles.size() / 10;
+    std::nth_element(poles.begin(), poles.begin() + decile, poles.end());
+    const double next = std::clamp(poles[decile], unit / 4.0, unit * 4.0);
+    const bool settled = std::abs(next - unit) < 0.05 * unit;
+    unit = next;
+    if (settled)
+    {
+      break;
+    }
+  }
+  return unit;
+}
+
+SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress)
+{
+  if (samples.size() < 4)
+  {
+    throw InputError{ "at least 4 samples are needed, got " + std::to_string(samples.size()) };
+  }
+  for (const Vec3& p : samples)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
+    }
+  }
+  SurfaceReconstructionResult result;
+  double unit = parameters.Estimation.FeatureSize;
+  double begin = 0.0;
+  if (!(unit > 0.0))
+  {
+    begin = 0.3;
+    unit = EstimateSurfaceFeatureSize(samples, parameters, progress, 0.0, begin);
+    result.FeatureSizeEstimated = true;
+  }
+  result.FeatureSize = unit;
+  Pruned pruned = EstimateAndPrune(samples, parameters, unit, progress, begin, begin + 0.6 * (1.0 - begin));
+  result.Centers = std::move(pruned.Centers);
+  result.CenterSample = std::move(pruned.CenterSample);
+  result.Selected = std::move(pruned.Selected);
+  result.SelectedCount = pruned.SelectedCount;
+  result.PruningRadiusMin = pruned.SelectedCount ? pruned.RadiusMin : 0.0;
+  result.PruningRadiusMax = pruned.RadiusMax;
+  for (const CenterPoint<3>& c : result.Centers)
+  {
+    result.NotConverged += c.CoarseConverged ? 0 : 1;
+  }
+
+  PointList<3> points;
+  PointList<3> normals;
+  std::vector<std::uint32_t> centerOf;
+  for (std::uint32_t i = 0; i < result.Centers.size(); ++i)
+  {
+    if (result.Selected[i])
+    {
+      points.push_back(result.Centers[i].Center);
+      normals.push_back(result.Centers[i].Normal);
+      centerOf.push_back(i);
+    }
+  }
+  const double coconeBegin = begin + 0.6 * (1.0 - begin);
+  auto coconeProgress = [&](double f) { return !progress || progress(coconeBegin + 0.9 * (1.0 - coconeBegin) * f); };
+  const CoconeParameters& cocone = parameters.Cocone;
+  const double maxTheta = std::max(cocone.Theta, cocone.MaxTheta);
+  const CoconeCandidateSet candidates = CoconeCandidates(points, normals, maxTheta, &result.Cocone, coconeProgress);
+  std::vector<Triangle> triangles;
+  const int steps = maxTheta > cocone.Theta ? std::max(1, cocone.ThetaSteps) : 0;
+  for (int step = 0; step <= steps; ++step)
+  {
+    const double theta = cocone.Theta + (maxTheta - cocone.Theta) * step / std::max(1, steps);
+    CoconeReport report = result.Cocone;
+    std::vector<Triangle> w = candidates.At(theta);
+    report.Candidates = w.size();
+    std::vector<Triangle> extracted = ExtractManifold(points, std::move(w), cocone, &report);
+    const MeshTopology topology = AnalyzeTopology(extracted);
+    const bool closed = topology.IsClosedManifold() && report.OrientationConflicts == 0;
+    // Accept a closed manifold through all points but those pruning left in clusters
+    // (a hundredth, at most); otherwise keep the result with the most triangles.
+    const bool complete = closed && topology.Vertices * 100 >= points.size() * 99;
+    if (step == 0 || extracted.size() > triangles.size() || complete)
+    {
+      triangles = std::move(extracted);
+      report.ThetaUsed = theta;
+      result.Cocone = report;
+    }
+    if (complete)
+    {
+      break;
+    }
+  }
+
+  // Keep the vertices the triangles use; orient each estimated normal like the mesh.
+  std::vector<std::uint32_t> remap(points.size(), ~std::uint32_t(0));
+  for (const Triangle& t : triangles)
+  {
+    Triangle out;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (remap[t[k]] == ~std::uint32_t(0))
+      {
+        remap[t[k]] = static_cast<std::uint32_t>(result.Surface.Points.size());
+        result.Surface.Points.push_back(points[t[k]]);
+        result.SurfaceCenter.push_back(centerOf[t[k]]);
+      }
+      out[k] = remap[t[k]];
+    }
+    result.Surface.Triangles.push_back(out);
+  }
+  // Point normals of the output are the mesh's (area-weighted): the thesis's normal
+  // convergence is that of the triangles, and on thin features they are measurably better
+  // than the estimated l*_p (genus-4 chain at noise 0.5% of the diagonal: 3.2 deg against
+  // 11 deg mean error). The estimated normals of surface vertices are oriented like them.
+  result.SurfaceNormals = VertexNormals(result.Surface);
+  for (std::size_t v = 0; v < result.Surface.Points.size(); ++v)
+  {
+    Vec3& n = result.Centers[result.SurfaceCenter[v]].Normal;
+    n = n.dot(result.SurfaceNormals[v]) < 0.0 ? Vec3(-n) : n;
+  }
+  result.Topology = AnalyzeTopology(result.Surface.Triangles);
+
+  if (result.Surface.Triangles.empty())
+  {
+    result.Warnings.push_back(result.Cocone.Candidates == 0
+        ? std::string("no Cocone triangle: the samples are coplanar or too few")
+        : "no closed surface could be extracted (" + std::to_string(result.Cocone.Candidates) +
+          " Cocone candidates, all deleted at sharp or boundary edges): a sample of an open "
+          "surface? Boundaries are not reconstructed (the thesis assumes closed surfaces)");
+  }
+  else if (!result.Topology.IsClosedManifold() || result.Cocone.OrientationConflicts > 0)
+  {
+    result.Warnings.push_back("the output is not a closed 2-manifold (" +
+      std::to_string(result.Topology.BoundaryEdges) + " boundary edges, " +
+      std::to_string(result.Topology.NonManifoldEdges) + " non-manifold edges, " +
+      std::to_string(result.Topology.NonManifoldVertices) + " non-manifold vertices, " +
+      std::to_string(result.Cocone.OrientationConflicts) + " orientation conflicts; " +
+      std::to_string(result.NotConverged) + " of " + std::to_string(result.Centers.size()) +
+      " coarse neighbourhoods did not meet the Rho rule): the sample may be too sparse or "
+      "too noisy for the feature size");
+  }
+  if (progress && !progress(1.0))
+  {
+    throw Aborted{};
+  }
+  return result;
+}
+} // namespace faithful

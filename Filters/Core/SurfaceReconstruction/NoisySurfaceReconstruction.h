@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Surface reconstruction from noisy samples, thesis (seed 000) chapter 5:
+//   Point estimation      a centre point p* and a normal l*_p for samples p (CenterPoints/);
+//   Pruning               select centres, deleting every centre within the pruning radius
+//                         of each selected one;
+//   Surface construction  Cocone on the selected centres with the estimated normals
+//                         instead of poles, then manifold extraction (Cocone.h).
+// Practical defaults differ from the thesis's asymptotic constants where those do not
+// work at real n; every thesis value stays selectable (see the parameters).
+#pragma once
+
+#include "CenterPoints/CenterPointEstimator.h"
+#include "Common/TriangleMesh.h"
+#include "SurfaceReconstruction/Cocone.h"
+
+#include <string>
+#include <vector>
+
+namespace faithful
+{
+struct SurfaceReconstructionParameters
+{
+  SurfaceReconstructionParameters();
+  /// Estimation constants (Omega, Gamma, Rho, MaxTilt, TrimmingFraction, ...).
+  /// Estimation.FeatureSize <= 0 asks for an estimate (EstimateSurfaceFeatureSize).
+  CenterPointParameters Estimation;
+  /// Pruning radius = FeatureSize * PruningScale * r_p^PruningExponent, r_p in
+  /// feature-size units. Thesis: exponent 1/8, scale 1 (Lemmas 5.5.2, 5.5.3).
+  double PruningExponent = 1.0;
+  double PruningScale = 0.5;
+  /// true: estimate the centre of every sample, then prune the centres (the thesis).
+  /// false: prune while estimating — samples are scanned in order and a centre is
+  /// estimated only for a sample not yet deleted; a selection deletes the samples within
+  /// the pruning radius of its centre. Samples lie within the noise of their centres, far
+  /// below the pruning radius, so both select a set with the thesis's spacing; the lazy
+  /// one estimates one centre per selected point instead of n.
+  bool EstimateAllCenters = false;
+  CoconeParameters Cocone;
+  /// Rounds of the feature-size estimate when Estimation.FeatureSize <= 0.
+  int FeatureSizeIterations = 2;
+  /// The estimate's pilot reconstructions use at most this many samples (every k-th).
+  std::size_t FeatureSizeSampleLimit = 50000;
+};
+
+struct SurfaceReconstructionResult
+{
+  /// The estimated centre points (all samples, or those the lazy pruning reached).
+  std::vector<CenterPoint<3>> Centers;
+  /// Source sample of each centre.
+  std::vector<std::uint32_t> CenterSample;
+  /// Selected flag of each centre.
+  std::vector<char> Selected;
+  std::size_t SelectedCount = 0;
+  /// The output: vertices are selected centres, triangles oriented outwards.
+  TriangleMesh Surface;
+  /// Unit normal at each surface vertex, area-weighted from the triangles (the estimated
+  /// normals of the surface's centres are oriented like these).
+  PointList<3> SurfaceNormals;
+  /// Centre index of each surface vertex.
+  std::vector<std::uint32_t> SurfaceCenter;
+  CoconeReport Cocone;
+  MeshTopology Topology;
+  double FeatureSize = 0.0;
+  bool FeatureSizeEstimated = false;
+  double PruningRadiusMin = 0.0; ///< smallest and largest pruning radius used (input units)
+  double PruningRadiusMax = 0.0;
+  std::size_t NotConverged = 0;
+  std::vector<std::string> Warnings;
+};
+
+/// Runs the whole chapter-5 pipeline. Throws Aborted, and InputError on unusable input
+/// (fewer than 4 samples, non-finite coordinates).
+SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress = nullptr);
+
+/// Estimate of the minimum local feature size: a pilot point estimation and pruning at a
+/// unit taken from the data (half the RMS distance to the centroid: rotation, translation
+/// and scale invariant), then the distance from the selected centres to their nearer pole
+/// (medial-ball radius), lower decile; repeated FeatureSizeIterations times, each round
+/// starting from the previous estimate and moving by at most a factor 4.
+double EstimateSurfaceFeatureSize(const PointList<3>& samples,
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress = nullptr,
+  double progressBegin = 0.0, double progressEnd = 1.0);
+} // namespace faithful
