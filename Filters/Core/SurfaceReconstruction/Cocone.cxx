@@ -257,6 +257,62 @@ std::uint32_t ThirdVertex(const Triangle& t, std::uint32_t a, std::uint32_t b)
   }
   return t[0];
 }
+/// The outer-boundary walk from one oriented seed triangle: from triangle (a, b, c) with
+/// outward normal n, across edge (a, b), turn from the triangle towards n and take the
+/// first living triangle met; it is oriented (b, a, w). `taken` marks the triangles
+/// walked (the caller clears them).
+void Walk(const PointList<3>& points, const std::vector<Triangle>& triangles, const EdgeIndex& edges,
+  const std::vector<char>& alive, std::uint32_t seed, const Triangle& seedOriented,
+  std::vector<char>& taken, std::vector<Triangle>& walked, std::vector<std::uint32_t>& walkedIds)
+{
+  std::vector<std::pair<std::uint32_t, Triangle>> queue{ { seed, seedOriented } };
+  taken[seed] = 1;
+  walked.push_back(seedOriented);
+  walkedIds.push_back(seed);
+  for (std::size_t k = 0; k < queue.size(); ++k)
+  {
+    const Triangle current = queue[k].second;
+    for (int e = 0; e < 3; ++e)
+    {
+      const std::uint32_t a = current[e];
+      const std::uint32_t b = current[(e + 1) % 3];
+      const std::uint32_t c = current[(e + 2) % 3];
+      const Vec3 axis = (points[b] - points[a]).normalized();
+      Vec3 reference = points[c] - points[a];
+      reference -= reference.dot(axis) * axis;
+      reference.normalize();
+      // axis x reference is along n: positive angles turn from the triangle towards n.
+      double bestAngle = std::numeric_limits<double>::infinity();
+      std::uint32_t next = queue[k].first;
+      std::uint32_t nextThird = 0;
+      const auto [first, last] = edges.Incident(a, b);
+      for (auto it = first; it != last; ++it)
+      {
+        if (!alive[it->second] || it->second == queue[k].first)
+        {
+          continue;
+        }
+        const std::uint32_t w = ThirdVertex(triangles[it->second], a, b);
+        const double angle = AngleAround(points[a], axis, reference, points[w]);
+        if (angle < bestAngle)
+        {
+          bestAngle = angle;
+          next = it->second;
+          nextThird = w;
+        }
+      }
+      if (next == queue[k].first || taken[next])
+      {
+        continue;
+      }
+      taken[next] = 1;
+      const Triangle oriented{ b, a, nextThird };
+      queue.emplace_back(next, oriented);
+      walked.push_back(oriented);
+      walkedIds.push_back(next);
+    }
+  }
+}
 } // namespace
 
 std::vector<Triangle> ExtractManifold(const PointList<3>& points, std::vector<Triangle> triangles,
@@ -341,11 +397,10 @@ std::vector<Triangle> ExtractManifold(const PointList<3>& points, std::vector<Tr
     report->AfterSharpEdges = static_cast<std::size_t>(std::count(alive.begin(), alive.end(), 1));
   }
 
-  // The outer boundary of each component: a walk over oriented triangles. From triangle
-  // (a, b, c) with outward normal n, across edge (a, b) the walk turns from the triangle
-  // towards n and takes the first triangle it meets; that one is oriented (b, a, w).
+  // The outer boundary of each component: a walk over oriented triangles (Walk).
   std::vector<char> seen(triangles.size(), 0); // 0 unseen, 1 reached (component pass)
   std::vector<char> taken(triangles.size(), 0);
+  std::vector<char> vertexMark(points.size(), 0);
   std::vector<Triangle> output;
   std::size_t conflicts = 0;
   std::vector<std::uint32_t> component;
@@ -375,88 +430,93 @@ std::vector<Triangle> ExtractManifold(const PointList<3>& points, std::vector<Tr
         }
       }
     }
-    // A seed on the outer boundary: at the vertex of largest x (on the convex hull of the
-    // component), its triangle whose normal is closest to the x axis, facing +x.
-    std::uint32_t extreme = triangles[start][0];
+    // Seeds on the outer boundary: at the vertex of largest (smallest) x, y, z — on the
+    // convex hull of the component — its triangle whose normal is closest to that axis,
+    // facing outwards. A walk can close on a small pocket glued to the surface (a flat
+    // tetrahedron at the seed); the walk that covers the most triangles is kept, and the
+    // search stops at one through half the component's vertices.
+    std::size_t componentVertices = 0;
     for (const std::uint32_t t : component)
     {
       for (const std::uint32_t v : triangles[t])
       {
-        if (points[v].x() > points[extreme].x())
-        {
-          extreme = v;
-        }
+        componentVertices += vertexMark[v] ? 0 : 1;
+        vertexMark[v] = 1;
       }
     }
-    std::uint32_t seed = start;
-    double bestAlignment = -1.0;
-    Triangle seedOriented = triangles[start];
+    std::vector<Triangle> best;
+    for (int seedAxis = 0; seedAxis < 6; ++seedAxis)
+    {
+      const int axis = seedAxis / 2;
+      const double sign = seedAxis % 2 == 0 ? 1.0 : -1.0;
+      std::uint32_t extreme = triangles[start][0];
+      for (const std::uint32_t t : component)
+      {
+        for (const std::uint32_t v : triangles[t])
+        {
+          if (sign * points[v][axis] > sign * points[extreme][axis])
+          {
+            extreme = v;
+          }
+        }
+      }
+      std::uint32_t seed = start;
+      double bestAlignment = -1.0;
+      Triangle seedOriented = triangles[start];
+      for (const std::uint32_t t : component)
+      {
+        const Triangle& tri = triangles[t];
+        if (tri[0] != extreme && tri[1] != extreme && tri[2] != extreme)
+        {
+          continue;
+        }
+        const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
+        const double length = n.norm();
+        const double alignment = length > 0.0 ? std::abs(n[axis]) / length : 0.0;
+        if (alignment > bestAlignment)
+        {
+          bestAlignment = alignment;
+          seed = t;
+          seedOriented = sign * n[axis] >= 0.0 ? tri : Triangle{ tri[0], tri[2], tri[1] };
+        }
+      }
+      std::vector<Triangle> walked;
+      std::vector<std::uint32_t> walkedIds;
+      Walk(points, triangles, edges, alive, seed, seedOriented, taken, walked, walkedIds);
+      for (const std::uint32_t t : walkedIds)
+      {
+        taken[t] = 0;
+      }
+      if (walked.size() > best.size())
+      {
+        best = std::move(walked);
+      }
+      // Vertices of the component are marked 1; count those of the walk once (mark 2).
+      std::size_t covered = 0;
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        for (const Triangle& t : best)
+        {
+          for (const std::uint32_t v : t)
+          {
+            covered += pass == 0 && vertexMark[v] == 1 ? 1 : 0;
+            vertexMark[v] = pass == 0 ? 2 : 1;
+          }
+        }
+      }
+      if (2 * covered >= componentVertices)
+      {
+        break;
+      }
+    }
     for (const std::uint32_t t : component)
     {
-      const Triangle& tri = triangles[t];
-      if (tri[0] != extreme && tri[1] != extreme && tri[2] != extreme)
+      for (const std::uint32_t v : triangles[t])
       {
-        continue;
-      }
-      const Vec3 n = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
-      const double length = n.norm();
-      const double alignment = length > 0.0 ? std::abs(n.x()) / length : 0.0;
-      if (alignment > bestAlignment)
-      {
-        bestAlignment = alignment;
-        seed = t;
-        seedOriented = n.x() >= 0.0 ? tri : Triangle{ tri[0], tri[2], tri[1] };
+        vertexMark[v] = 0;
       }
     }
-    std::vector<std::pair<std::uint32_t, Triangle>> queue{ { seed, seedOriented } };
-    taken[seed] = 1;
-    output.push_back(seedOriented);
-    for (std::size_t k = 0; k < queue.size(); ++k)
-    {
-      const Triangle current = queue[k].second;
-      for (int e = 0; e < 3; ++e)
-      {
-        const std::uint32_t a = current[e];
-        const std::uint32_t b = current[(e + 1) % 3];
-        const std::uint32_t c = current[(e + 2) % 3];
-        const Vec3 axis = (points[b] - points[a]).normalized();
-        Vec3 reference = points[c] - points[a];
-        reference -= reference.dot(axis) * axis;
-        reference.normalize();
-        // axis x reference is along n: positive angles turn from the triangle towards n.
-        double bestAngle = std::numeric_limits<double>::infinity();
-        std::uint32_t next = queue[k].first;
-        std::uint32_t nextThird = 0;
-        const auto [first, last] = edges.Incident(a, b);
-        for (auto it = first; it != last; ++it)
-        {
-          if (!alive[it->second] || it->second == queue[k].first)
-          {
-            continue;
-          }
-          const std::uint32_t w = ThirdVertex(triangles[it->second], a, b);
-          const double angle = AngleAround(points[a], axis, reference, points[w]);
-          if (angle < bestAngle)
-          {
-            bestAngle = angle;
-            next = it->second;
-            nextThird = w;
-          }
-        }
-        if (next == queue[k].first)
-        {
-          continue;
-        }
-        const Triangle oriented{ b, a, nextThird };
-        if (taken[next])
-        {
-          continue;
-        }
-        taken[next] = 1;
-        queue.emplace_back(next, oriented);
-        output.push_back(oriented);
-      }
-    }
+    output.insert(output.end(), best.begin(), best.end());
   }
   // A triangle reached twice with opposite orientations is a conflict of the walk: count
   // edges used twice in the same direction.

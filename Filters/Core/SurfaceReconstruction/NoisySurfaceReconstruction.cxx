@@ -33,8 +33,9 @@ struct Pruned
 {
   std::vector<CenterPoint<3>> Centers;
   std::vector<std::uint32_t> CenterSample;
-  std::vector<char> Selected;
+  std::vector<char> Selected; ///< 1 selected, 0 deleted by pruning, 2 rejected outlier
   std::size_t SelectedCount = 0;
+  std::size_t OutlierCount = 0;
   double RadiusMin = std::numeric_limits<double>::infinity();
   double RadiusMax = 0.0;
 };
@@ -73,26 +74,71 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
     result.RadiusMin = std::min(result.RadiusMin, r);
     result.RadiusMax = std::max(result.RadiusMax, r);
   };
+  // Beyond the thesis, with trimming, two tests reject outliers. A sample whose initial
+  // ball is much wider than the typical one sits in a sparse region (nearest radius over 3
+  // times the median); a centre with few samples around it (within its tube radius: under
+  // a quarter of the median count) was not pulled onto the surface. A rejected centre is
+  // neither selected nor allowed to delete others. Medians are over the first centres
+  // estimated, a random subset (the scan order is random).
+  const bool rejectOutliers = parameters.Estimation.TrimmingFraction > 0.0;
+  const KdTree<3> tree(samples);
+  double outlierRadius = std::numeric_limits<double>::infinity();
+  double outlierCount = 0.0;
+  std::vector<std::uint32_t> near;
+  auto countAround = [&](const CenterPoint<3>& c) {
+    tree.WithinRadius(c.Center, c.Width, near);
+    return static_cast<double>(near.size());
+  };
+  auto setOutlierThresholds = [&](const std::vector<CenterPoint<3>>& centers) {
+    if (!rejectOutliers || centers.empty())
+    {
+      return;
+    }
+    std::vector<double> radii;
+    std::vector<double> counts;
+    for (std::size_t i = 0; i < centers.size() && i < 1024; ++i)
+    {
+      radii.push_back(centers[i].InitialRadius);
+      counts.push_back(countAround(centers[i]));
+    }
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
+    // InitialRadius = unit * (nearest / unit)^Gamma: a nearest radius 3 times the median.
+    outlierRadius = radii[radii.size() / 2] * std::pow(3.0, parameters.Estimation.Gamma);
+    outlierCount = 0.25 * counts[counts.size() / 2];
+  };
+  auto isOutlier = [&](const CenterPoint<3>& c) {
+    return rejectOutliers && (c.InitialRadius > outlierRadius || countAround(c) < outlierCount);
+  };
   if (parameters.EstimateAllCenters)
   {
     // The thesis: every centre, then the scan over centres.
     result.Centers = estimator.Estimate(order, progress, progressBegin, progressEnd);
     result.CenterSample = order;
+    setOutlierThresholds(result.Centers);
     const std::size_t n = result.Centers.size();
-    PointList<3> centers(n);
-    std::vector<double> keys(n);
-    std::vector<double> radii(n);
+    std::vector<std::uint32_t> inliers;
+    PointList<3> centers;
+    std::vector<double> keys;
+    std::vector<double> radii;
+    result.Selected.assign(n, 0);
     for (std::size_t i = 0; i < n; ++i)
     {
-      centers[i] = result.Centers[i].Center;
-      keys[i] = -static_cast<double>(i);
-      radii[i] = PruningRadius(result.Centers[i], unit, parameters);
+      if (isOutlier(result.Centers[i]))
+      {
+        result.Selected[i] = 2;
+        ++result.OutlierCount;
+        continue;
+      }
+      inliers.push_back(static_cast<std::uint32_t>(i));
+      centers.push_back(result.Centers[i].Center);
+      keys.push_back(-static_cast<double>(i));
+      radii.push_back(PruningRadius(result.Centers[i], unit, parameters));
     }
     const PruningResult pruning = PruneCenterPoints<3>(centers, keys, radii);
-    result.Selected.assign(n, 0);
     for (const std::uint32_t s : pruning.Selected)
     {
-      result.Selected[s] = 1;
+      result.Selected[inliers[s]] = 1;
       noteRadius(radii[s]);
     }
     result.SelectedCount = pruning.Selected.size();
@@ -100,10 +146,8 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
   }
   // Lazy: batches of not yet deleted samples are estimated in parallel, then selected in
   // scan order (one deleted by an earlier selection of its batch is kept as unselected).
-  const KdTree<3> tree(samples);
   std::vector<char> deleted(samples.size(), 0);
   std::vector<std::uint32_t> batch;
-  std::vector<std::uint32_t> near;
   constexpr std::size_t batchSize = 256;
   std::size_t cursor = 0;
   while (cursor < order.size())
@@ -122,13 +166,19 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
       break;
     }
     const std::vector<CenterPoint<3>> centers = estimator.Estimate(batch);
+    if (result.Centers.empty())
+    {
+      setOutlierThresholds(centers);
+    }
     for (std::size_t k = 0; k < batch.size(); ++k)
     {
       const std::uint32_t s = batch[k];
-      const bool select = !deleted[s];
+      const bool outlier = isOutlier(centers[k]);
+      const bool select = !deleted[s] && !outlier;
       result.Centers.push_back(centers[k]);
       result.CenterSample.push_back(s);
-      result.Selected.push_back(select ? 1 : 0);
+      result.Selected.push_back(outlier ? 2 : select ? 1 : 0);
+      result.OutlierCount += outlier ? 1 : 0;
       if (!select)
       {
         continue;
@@ -190,17 +240,23 @@ double EstimateSurfaceFeatureSize(const PointList<3>& allSamples,
   {
     return 1.0; // every sample coincides: any unit gives the same (empty) surface
   }
+  // The pilot prunes at a fixed spacing (half r_p): the pole distances of a denser pruned
+  // set shrink towards its noise, which would tie the unit to PruningScale.
+  SurfaceReconstructionParameters pilotParameters = parameters;
+  pilotParameters.PruningScale = 0.5;
+  pilotParameters.PruningExponent = 1.0;
+  pilotParameters.EstimateAllCenters = false;
   const int rounds = std::max(1, parameters.FeatureSizeIterations);
   for (int round = 0; round < rounds; ++round)
   {
     const double span = (progressEnd - progressBegin) / rounds;
     const double begin = progressBegin + round * span;
-    const Pruned pilot = EstimateAndPrune(samples, parameters, unit, progress, begin, begin + 0.8 * span);
+    const Pruned pilot = EstimateAndPrune(samples, pilotParameters, unit, progress, begin, begin + 0.8 * span);
     PointList<3> points;
     PointList<3> normals;
     for (std::size_t i = 0; i < pilot.Centers.size(); ++i)
     {
-      if (pilot.Selected[i])
+      if (pilot.Selected[i] == 1)
       {
         points.push_back(pilot.Centers[i].Center);
         normals.push_back(pilot.Centers[i].Normal);
@@ -259,6 +315,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   result.CenterSample = std::move(pruned.CenterSample);
   result.Selected = std::move(pruned.Selected);
   result.SelectedCount = pruned.SelectedCount;
+  result.OutlierCount = pruned.OutlierCount;
   result.PruningRadiusMin = pruned.SelectedCount ? pruned.RadiusMin : 0.0;
   result.PruningRadiusMax = pruned.RadiusMax;
   for (const CenterPoint<3>& c : result.Centers)
@@ -271,7 +328,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   std::vector<std::uint32_t> centerOf;
   for (std::uint32_t i = 0; i < result.Centers.size(); ++i)
   {
-    if (result.Selected[i])
+    if (result.Selected[i] == 1)
     {
       points.push_back(result.Centers[i].Center);
       normals.push_back(result.Centers[i].Normal);

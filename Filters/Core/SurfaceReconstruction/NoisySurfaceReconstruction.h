@@ -27,7 +27,7 @@ struct SurfaceReconstructionParameters
   /// Pruning radius = FeatureSize * PruningScale * r_p^PruningExponent, r_p in
   /// feature-size units. Thesis: exponent 1/8, scale 1 (Lemmas 5.5.2, 5.5.3).
   double PruningExponent = 1.0;
-  double PruningScale = 0.5;
+  double PruningScale = 0.3;
   /// true: estimate the centre of every sample, then prune the centres (the thesis).
   /// false: prune while estimating — samples are scanned in order and a centre is
   /// estimated only for a sample not yet deleted; a selection deletes the samples within
@@ -48,9 +48,11 @@ struct SurfaceReconstructionResult
   std::vector<CenterPoint<3>> Centers;
   /// Source sample of each centre.
   std::vector<std::uint32_t> CenterSample;
-  /// Selected flag of each centre.
+  /// Of each centre: 1 selected, 0 deleted by pruning, 2 rejected as an outlier (only
+  /// with TrimmingFraction > 0: a sample whose k-nearest radius is over 3 times the median).
   std::vector<char> Selected;
   std::size_t SelectedCount = 0;
+  std::size_t OutlierCount = 0;
   /// The output: vertices are selected centres, triangles oriented outwards.
   TriangleMesh Surface;
   /// Unit normal at each surface vertex, area-weighted from the triangles (the estimated
