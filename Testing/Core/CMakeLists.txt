@@ -7,7 +7,8 @@ add_executable(FaithfulCoreTests
   TestChewMesher.cxx
   TestRefinementEngine.cxx
   TestPiecewiseSmoothComplex.cxx
-  TestDelPSC.cxx)
+  TestDelPSC.cxx
+  TestSurfaceReconstruction.cxx)
 target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 # The engine test instantiates the CGAL refinement engine itself.
 target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core CGAL::CGAL GTest::gtest_main)

@@ -74,19 +74,20 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
     result.RadiusMin = std::min(result.RadiusMin, r);
     result.RadiusMax = std::max(result.RadiusMax, r);
   };
-  // Beyond the thesis, with trimming, two tests reject outliers. A sample whose initial
-  // ball is much wider than the typical one sits in a sparse region (nearest radius over 3
-  // times the median); a centre with few samples around it (within its tube radius: under
-  // a quarter of the median count) was not pulled onto the surface. A rejected centre is
-  // neither selected nor allowed to delete others. Medians are over the first centres
-  // estimated, a random subset (the scan order is random).
+  // Beyond the thesis, with trimming, three tests reject outliers, each against the median
+  // over the first centres estimated (a random subset: the scan order is random). A
+  // sample whose nearest radius is over twice the median sits in a sparse region; a centre
+  // with under half the median count of samples within half its tube radius was not pulled
+  // onto the surface; a cylinder over 2.5 times the median height holds samples off the
+  // surface. A rejected centre is neither selected nor allowed to delete others.
   const bool rejectOutliers = parameters.Estimation.TrimmingFraction > 0.0;
   const KdTree<3> tree(samples);
   double outlierRadius = std::numeric_limits<double>::infinity();
   double outlierCount = 0.0;
+  double outlierHeight = std::numeric_limits<double>::infinity();
   std::vector<std::uint32_t> near;
   auto countAround = [&](const CenterPoint<3>& c) {
-    tree.WithinRadius(c.Center, c.Width, near);
+    tree.WithinRadius(c.Center, 0.5 * c.Width, near);
     return static_cast<double>(near.size());
   };
   auto setOutlierThresholds = [&](const std::vector<CenterPoint<3>>& centers) {
@@ -96,19 +97,25 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
     }
     std::vector<double> radii;
     std::vector<double> counts;
+    std::vector<double> heights;
     for (std::size_t i = 0; i < centers.size() && i < 1024; ++i)
     {
       radii.push_back(centers[i].InitialRadius);
       counts.push_back(countAround(centers[i]));
+      heights.push_back(centers[i].Height);
     }
-    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-    std::nth_element(counts.begin(), counts.begin() + counts.size() / 2, counts.end());
-    // InitialRadius = unit * (nearest / unit)^Gamma: a nearest radius 3 times the median.
-    outlierRadius = radii[radii.size() / 2] * std::pow(3.0, parameters.Estimation.Gamma);
-    outlierCount = 0.25 * counts[counts.size() / 2];
+    auto median = [](std::vector<double>& values) {
+      std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+      return values[values.size() / 2];
+    };
+    // InitialRadius = unit * (nearest / unit)^Gamma: a nearest radius twice the median.
+    outlierRadius = median(radii) * std::pow(2.0, parameters.Estimation.Gamma);
+    outlierCount = 0.5 * median(counts);
+    outlierHeight = 2.5 * median(heights);
   };
   auto isOutlier = [&](const CenterPoint<3>& c) {
-    return rejectOutliers && (c.InitialRadius > outlierRadius || countAround(c) < outlierCount);
+    return rejectOutliers &&
+      (c.InitialRadius > outlierRadius || c.Height > outlierHeight || countAround(c) < outlierCount);
   };
   if (parameters.EstimateAllCenters)
   {

@@ -49,7 +49,8 @@ struct SurfaceReconstructionResult
   /// Source sample of each centre.
   std::vector<std::uint32_t> CenterSample;
   /// Of each centre: 1 selected, 0 deleted by pruning, 2 rejected as an outlier (only
-  /// with TrimmingFraction > 0: a sample whose k-nearest radius is over 3 times the median).
+  /// with TrimmingFraction > 0: sparse neighbourhood, tall cylinder or an empty
+  /// neighbourhood around the centre, against the medians).
   std::vector<char> Selected;
   std::size_t SelectedCount = 0;
   std::size_t OutlierCount = 0;

@@ -1,0 +1,475 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Chapter 5 of the thesis: 3D point estimation, Cocone with estimated normals, manifold
+// extraction, the whole pipeline on the thesis's noise model, and the trimming mode.
+#include "CenterPoints/CenterPointEstimator.h"
+#include "MeshDistance.h"
+#include "NoisySurfaceSamples.h"
+#include "SurfaceReconstruction/Cocone.h"
+#include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace faithful;
+
+namespace
+{
+constexpr double degree = 3.14159265358979323846 / 180.0;
+
+double SampleDiagonal(const PointList<3>& points)
+{
+  Box3 box;
+  for (const Vec3& p : points)
+  {
+    box.Add(p);
+  }
+  return box.Diagonal();
+}
+
+/// The thesis's model at noise `relative` times the diagonal of the shape.
+test::SurfaceSample ThesisSample(const test::ImplicitShape& shape, std::size_t n, double relative,
+  unsigned seed = 3, test::NoiseKind kind = test::NoiseKind::Uniform, double outliers = 0.0)
+{
+  const double diagonal = SampleDiagonal(test::SampleSurface(shape, 2000, 0.0, seed).Clean);
+  return test::SampleSurface(shape, n, relative * diagonal, seed, kind, outliers);
+}
+
+struct Quality
+{
+  test::DistanceSummary Distance;
+  double MeanNormalError = 0.0; ///< degrees, signed (an inward normal counts as 180)
+  double Diagonal = 0.0;
+};
+
+Quality Measure(const test::ImplicitShape& shape, const SurfaceReconstructionResult& result)
+{
+  Quality q;
+  const test::SurfaceSample truth = test::SampleSurface(shape, 20000, 0.0, 99);
+  q.Diagonal = SampleDiagonal(truth.Clean);
+  q.Distance = test::MeshToSurface(
+    result.Surface, [&](const Vec3& p) { return test::DistanceToSurface(shape, p); }, truth.Clean);
+  for (std::size_t v = 0; v < result.Surface.Points.size(); ++v)
+  {
+    const Vec3 g = test::Gradient(shape.Function, result.Surface.Points[v], 1e-7).normalized();
+    q.MeanNormalError += std::acos(std::clamp(g.dot(result.SurfaceNormals[v]), -1.0, 1.0)) / degree;
+  }
+  q.MeanNormalError /= std::max<std::size_t>(1, result.Surface.Points.size());
+  return q;
+}
+} // namespace
+
+TEST(CenterPoints3, NoiseFreePlaneGivesExactCentersAndNormals)
+{
+  // A tilted plane: every slab and cylinder has height 0, every centre is its sample.
+  const Vec3 normal = Vec3(1.0, 2.0, 3.0).normalized();
+  const Vec3 u = normal.cross(Vec3::UnitX()).normalized();
+  const Vec3 v = normal.cross(u);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  PointList<3> samples;
+  for (int i = 0; i < 5000; ++i)
+  {
+    samples.push_back(Vec3(0.3, -0.2, 0.1) + uniform(random) * u + uniform(random) * v);
+  }
+  CenterPointParameters parameters;
+  parameters.Gamma = 0.5;
+  parameters.MaxCoarseRadius = 0.5;
+  const auto centers = EstimateCenterPoints<3>(samples, parameters);
+  ASSERT_EQ(centers.size(), samples.size());
+  for (std::size_t i = 0; i < centers.size(); ++i)
+  {
+    EXPECT_NEAR((centers[i].Center - samples[i]).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(std::abs(centers[i].Normal.dot(normal)), 1.0, 1e-9);
+    EXPECT_NEAR(centers[i].Height, 0.0, 1e-12);
+    EXPECT_TRUE(centers[i].CoarseConverged);
+  }
+}
+
+TEST(CenterPoints3, CentersAreCloserToTheSurfaceThanSamples)
+{
+  // Unit sphere (min lfs 1), uniform noise of 0.5% of the diagonal along the normal.
+  const test::ImplicitShape sphere = test::Sphere();
+  const test::SurfaceSample sample = ThesisSample(sphere, 30000, 0.005);
+  CenterPointParameters parameters;
+  parameters.Omega = 2.0;
+  parameters.Gamma = 0.5;
+  parameters.Rho = 3.0;
+  parameters.MaxCoarseRadius = 0.5;
+  parameters.CoarsePatience = 3;
+  std::vector<std::uint32_t> ids;
+  for (std::uint32_t i = 0; i < sample.Noisy.size(); i += 50)
+  {
+    ids.push_back(i);
+  }
+  const CenterPointEstimator<3> estimator(sample.Noisy, parameters);
+  const auto centers = estimator.Estimate(ids);
+  double sampleError = 0.0, centerError = 0.0, normalError = 0.0;
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    sampleError += test::DistanceToSurface(sphere, sample.Noisy[ids[k]]);
+    centerError += test::DistanceToSurface(sphere, centers[k].Center);
+    normalError += std::acos(std::min(1.0, std::abs(centers[k].Normal.dot(sample.Normals[ids[k]])))) / degree;
+  }
+  // Samples: mean |noise| = delta / 2; centres several times closer (measured: 6).
+  EXPECT_LT(centerError, 0.25 * sampleError);
+  EXPECT_LT(normalError / ids.size(), 3.0);
+}
+
+TEST(CenterPoints3, RefinedCylinderIsTheShortestNearby)
+{
+  // The search (polar grid + compass) against 2000 directions within 0.1 rad of the axis
+  // it returned: no dense direction gives a cylinder more than 2% shorter.
+  const test::ImplicitShape torus = test::Torus();
+  const test::SurfaceSample sample = ThesisSample(torus, 20000, 0.004);
+  CenterPointParameters parameters;
+  parameters.FeatureSize = 0.4;
+  parameters.Omega = 2.0;
+  parameters.Gamma = 0.5;
+  parameters.Rho = 3.0;
+  parameters.MaxCoarseRadius = 0.5;
+  parameters.CoarsePatience = 3;
+  const CenterPointEstimator<3> estimator(sample.Noisy, parameters);
+  std::vector<std::uint32_t> ids;
+  for (std::uint32_t i = 0; i < 40; ++i)
+  {
+    ids.push_back(i * 397);
+  }
+  const auto centers = estimator.Estimate(ids);
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    const Vec3& s = sample.Noisy[ids[k]];
+    const CenterPoint<3>& c = centers[k];
+    auto height = [&](const Vec3& axis) {
+      double low = INFINITY, high = -INFINITY;
+      std::size_t count = 0;
+      for (const Vec3& q : sample.Noisy)
+      {
+        const Vec3 d = q - s;
+        const double along = d.dot(axis);
+        if (d.squaredNorm() <= c.CoarseRadius * c.CoarseRadius && d.squaredNorm() - along * along <= c.Width * c.Width)
+        {
+          low = std::min(low, along);
+          high = std::max(high, along);
+          ++count;
+        }
+      }
+      return std::make_pair(high - low, count);
+    };
+    const auto [found, foundCount] = height(c.Normal);
+    EXPECT_NEAR(found, c.Height, 1e-9 * (1.0 + c.Height));
+    EXPECT_EQ(foundCount, c.RefinedCount);
+    const Vec3 t1 = c.Normal.cross(Vec3::UnitX()).normalized();
+    const Vec3 t2 = c.Normal.cross(t1);
+    double best = found;
+    for (int d = 0; d < 2000; ++d)
+    {
+      const Vec3 axis = (c.Normal + 0.1 * (uniform(random) * t1 + uniform(random) * t2)).normalized();
+      const auto [h, count] = height(axis);
+      if (2 * count >= foundCount)
+      {
+        best = std::min(best, h);
+      }
+    }
+    EXPECT_LE(found, 1.02 * best + 1e-12) << "sample " << ids[k];
+  }
+}
+
+TEST(Cocone, NoiseFreeDenseSphereGivesAClosedManifoldWithFEquals2VMinus4)
+{
+  // Cocone's classical result, with the exact normals.
+  const test::ImplicitShape sphere = test::Sphere();
+  const test::SurfaceSample sample = test::SampleSurface(sphere, 4000, 0.0, 21);
+  CoconeParameters parameters;
+  CoconeReport report;
+  const CoconeCandidateSet candidates = CoconeCandidates(sample.Clean, sample.Normals, parameters.Theta, &report);
+  const std::vector<Triangle> surface =
+    ExtractManifold(sample.Clean, candidates.At(parameters.Theta), parameters, &report);
+  const MeshTopology topology = AnalyzeTopology(surface);
+  EXPECT_TRUE(topology.IsClosedManifold());
+  EXPECT_EQ(topology.Vertices, sample.Clean.size());
+  EXPECT_EQ(surface.size(), 2 * topology.Vertices - 4);
+  EXPECT_EQ(report.OrientationConflicts, 0u);
+  // Outward: every triangle normal agrees with the sphere's.
+  for (const Triangle& t : surface)
+  {
+    const Vec3& a = sample.Clean[t[0]];
+    const Vec3 n = (sample.Clean[t[1]] - a).cross(sample.Clean[t[2]] - a);
+    EXPECT_GT(n.dot(a), 0.0);
+  }
+  EXPECT_EQ(CountSelfIntersections({ sample.Clean, surface }), 0u);
+}
+
+TEST(Cocone, MarkingAnglesNestTheCandidateSets)
+{
+  const test::SurfaceSample sample = test::SampleSurface(test::Torus(), 3000, 0.0, 4);
+  const CoconeCandidateSet candidates = CoconeCandidates(sample.Clean, sample.Normals, 0.6);
+  const std::size_t narrow = candidates.At(0.2).size();
+  const std::size_t thesis = candidates.At(0.39269908169872414).size();
+  EXPECT_LT(narrow, thesis);
+  EXPECT_LE(thesis, candidates.Triangles.size());
+  for (const double angle : candidates.MarkingAngle)
+  {
+    EXPECT_GE(angle, 0.0);
+    EXPECT_LE(angle, 0.6);
+  }
+}
+
+TEST(Cocone, SharpEdgeDeletionRemovesAnOpenFlap)
+{
+  // A regular icosahedron (dihedral angle 138 deg, so no edge is sharp) with a flap on one
+  // edge: the flap's free edges are sharp, the icosahedron survives, oriented outwards.
+  const double g = 0.5 * (1.0 + std::sqrt(5.0));
+  PointList<3> points;
+  for (const double a : { -1.0, 1.0 })
+  {
+    for (const double b : { -g, g })
+    {
+      points.emplace_back(0.0, a, b);
+      points.emplace_back(a, b, 0.0);
+      points.emplace_back(b, 0.0, a);
+    }
+  }
+  // Faces: the triples of mutually adjacent vertices (edge length 2).
+  std::vector<Triangle> triangles;
+  auto adjacent = [&](std::uint32_t i, std::uint32_t j) { return std::abs((points[i] - points[j]).norm() - 2.0) < 1e-9; };
+  for (std::uint32_t i = 0; i < 12; ++i)
+    for (std::uint32_t j = i + 1; j < 12; ++j)
+      for (std::uint32_t k = j + 1; k < 12; ++k)
+        if (adjacent(i, j) && adjacent(j, k) && adjacent(i, k))
+          triangles.push_back({ i, j, k });
+  ASSERT_EQ(triangles.size(), 20u);
+  const Triangle& edgeOwner = triangles[0];
+  points.push_back(1.5 * (points[edgeOwner[0]] + points[edgeOwner[1]]));
+  triangles.push_back({ edgeOwner[0], edgeOwner[1], 12 });
+  CoconeReport report;
+  const std::vector<Triangle> surface = ExtractManifold(points, triangles, CoconeParameters{}, &report);
+  EXPECT_EQ(report.AfterSharpEdges, 20u);
+  ASSERT_EQ(surface.size(), 20u);
+  EXPECT_TRUE(AnalyzeTopology(surface).IsClosedManifold());
+  for (const Triangle& t : surface)
+  {
+    EXPECT_LT(*std::max_element(t.begin(), t.end()), 12u);
+    const Vec3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    EXPECT_GT(n.dot(points[t[0]]), 0.0); // the centre is the origin
+  }
+}
+
+struct GenusCase
+{
+  const char* Name;
+  int Genus;
+};
+
+class ThesisNoiseModel : public ::testing::TestWithParam<GenusCase>
+{
+};
+
+TEST_P(ThesisNoiseModel, ClosedManifoldOfTheRightGenusCloseToTheSurface)
+{
+  const GenusCase c = GetParam();
+  const test::ImplicitShape shape = c.Genus == 0 ? test::Sphere() : c.Genus == 1 ? test::Torus() : test::TorusChain(c.Genus);
+  const test::SurfaceSample sample = ThesisSample(shape, 30000, 0.005);
+  const SurfaceReconstructionResult result = ReconstructSurface(sample.Noisy, SurfaceReconstructionParameters{});
+  const MeshTopology& topology = result.Topology;
+  EXPECT_TRUE(topology.IsClosedManifold());
+  EXPECT_EQ(topology.Components, 1u);
+  EXPECT_EQ(topology.EulerCharacteristic, 2 - 2 * c.Genus);
+  EXPECT_EQ(result.Cocone.OrientationConflicts, 0u);
+  EXPECT_EQ(CountSelfIntersections(result.Surface), 0u);
+  EXPECT_TRUE(result.FeatureSizeEstimated);
+  const Quality q = Measure(shape, result);
+  // Noise is 0.5% of the diagonal; the output is ten times closer on average.
+  EXPECT_LT(q.Distance.Hausdorff / q.Diagonal, 0.008);
+  EXPECT_LT(q.Distance.Mean / q.Diagonal, 0.0015);
+  EXPECT_LT(q.MeanNormalError, 5.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Genus0To4, ThesisNoiseModel,
+  ::testing::Values(GenusCase{ "sphere", 0 }, GenusCase{ "torus", 1 }, GenusCase{ "chain2", 2 },
+    GenusCase{ "chain3", 3 }, GenusCase{ "chain4", 4 }),
+  [](const ::testing::TestParamInfo<GenusCase>& info) { return std::string(info.param.Name); });
+
+TEST(SurfaceReconstruction, NoiseFreeSampleGivesFEquals2VMinus4)
+{
+  const test::SurfaceSample sample = test::SampleSurface(test::Sphere(), 20000, 0.0, 8);
+  const SurfaceReconstructionResult result = ReconstructSurface(sample.Clean, SurfaceReconstructionParameters{});
+  EXPECT_TRUE(result.Topology.IsClosedManifold());
+  EXPECT_EQ(result.Surface.Triangles.size(), 2 * result.Topology.Vertices - 4);
+  EXPECT_EQ(result.Topology.Vertices, result.SelectedCount);
+  // A centre of a noise-free sample is off the surface only by the curvature inside its
+  // tube: the cylinder spans the sagitta of its radius t, about t^2 / 2, and the centre
+  // is at mid-height.
+  for (std::size_t v = 0; v < result.Surface.Points.size(); ++v)
+  {
+    const double t = result.Centers[result.SurfaceCenter[v]].Width;
+    EXPECT_LE(std::abs(result.Surface.Points[v].norm() - 1.0), 0.3 * t * t + 1e-12);
+  }
+}
+
+TEST(SurfaceReconstruction, TwoSpheresGiveTwoComponents)
+{
+  test::SurfaceSample a = test::SampleSurface(test::Sphere(), 15000, 0.01, 1);
+  const test::SurfaceSample b = test::SampleSurface(test::Sphere(), 15000, 0.01, 2);
+  for (const Vec3& p : b.Noisy)
+  {
+    a.Noisy.push_back(p + Vec3(3.0, 0.5, 0.0));
+  }
+  const SurfaceReconstructionResult result = ReconstructSurface(a.Noisy, SurfaceReconstructionParameters{});
+  EXPECT_TRUE(result.Topology.IsClosedManifold());
+  EXPECT_EQ(result.Topology.Components, 2u);
+  EXPECT_EQ(result.Topology.EulerCharacteristic, 4);
+}
+
+TEST(SurfaceReconstruction, ThesisModeEstimatesEveryCentre)
+{
+  const test::SurfaceSample sample = ThesisSample(test::Sphere(), 8000, 0.005);
+  SurfaceReconstructionParameters parameters;
+  parameters.EstimateAllCenters = true;
+  const SurfaceReconstructionResult result = ReconstructSurface(sample.Noisy, parameters);
+  EXPECT_EQ(result.Centers.size(), sample.Noisy.size());
+  EXPECT_TRUE(result.Topology.IsClosedManifold());
+  EXPECT_EQ(result.Topology.EulerCharacteristic, 2);
+  // Pruning: selected centres are more than their pruning radius apart.
+  const double minimum = result.PruningRadiusMin;
+  const KdTree<3> tree(result.Surface.Points);
+  std::vector<std::uint32_t> near;
+  for (const Vec3& p : result.Surface.Points)
+  {
+    tree.WithinRadius(p, 0.999 * minimum, near);
+    EXPECT_EQ(near.size(), 1u);
+  }
+}
+
+TEST(SurfaceReconstruction, ThesisPruningRadiusIsSelectable)
+{
+  // Exponent 1/8, scale 1: radius = lfs * r_p^(1/8) exactly.
+  const test::SurfaceSample sample = ThesisSample(test::Sphere(), 8000, 0.002);
+  SurfaceReconstructionParameters parameters;
+  parameters.Estimation.FeatureSize = 1.0;
+  parameters.PruningExponent = 1.0 / 8.0;
+  parameters.PruningScale = 1.0;
+  const SurfaceReconstructionResult result = ReconstructSurface(sample.Noisy, parameters);
+  double low = INFINITY, high = 0.0;
+  for (std::size_t i = 0; i < result.Centers.size(); ++i)
+  {
+    if (result.Selected[i] == 1)
+    {
+      const double r = std::pow(result.Centers[i].InitialRadius, 1.0 / 8.0);
+      low = std::min(low, r);
+      high = std::max(high, r);
+    }
+  }
+  EXPECT_NEAR(result.PruningRadiusMin, low, 1e-12);
+  EXPECT_NEAR(result.PruningRadiusMax, high, 1e-12);
+  EXPECT_GT(result.PruningRadiusMin, 0.5); // nearly the feature size: a very coarse output
+}
+
+TEST(SurfaceReconstruction, TrimmingHelpsWithGaussianNoise)
+{
+  const test::ImplicitShape torus = test::Torus();
+  const test::SurfaceSample sample = ThesisSample(torus, 40000, 0.003, 5, test::NoiseKind::Gaussian);
+  SurfaceReconstructionParameters parameters;
+  const Quality plain = Measure(torus, ReconstructSurface(sample.Noisy, parameters));
+  parameters.Estimation.TrimmingFraction = 0.2;
+  const SurfaceReconstructionResult trimmedResult = ReconstructSurface(sample.Noisy, parameters);
+  const Quality trimmed = Measure(torus, trimmedResult);
+  EXPECT_TRUE(trimmedResult.Topology.IsClosedManifold());
+  EXPECT_EQ(trimmedResult.Topology.EulerCharacteristic, 0);
+  EXPECT_LT(trimmed.Distance.Mean, plain.Distance.Mean);
+  EXPECT_LT(trimmed.Distance.Hausdorff, plain.Distance.Hausdorff);
+}
+
+TEST(SurfaceReconstruction, TrimmingSurvivesFivePercentOutliers)
+{
+  const test::ImplicitShape torus = test::Torus();
+  const test::SurfaceSample sample = ThesisSample(torus, 40000, 0.002, 6, test::NoiseKind::Uniform, 0.05);
+  SurfaceReconstructionParameters parameters;
+  const SurfaceReconstructionResult plain = ReconstructSurface(sample.Noisy, parameters);
+  // The thesis's model has no outliers: its centres of outliers break the Cocone.
+  EXPECT_FALSE(plain.Topology.IsClosedManifold() && plain.Topology.EulerCharacteristic == 0 &&
+    Measure(torus, plain).Distance.Hausdorff / SampleDiagonal(sample.Clean) < 0.005);
+  parameters.Estimation.TrimmingFraction = 0.2;
+  const SurfaceReconstructionResult trimmed = ReconstructSurface(sample.Noisy, parameters);
+  EXPECT_TRUE(trimmed.Topology.IsClosedManifold());
+  EXPECT_EQ(trimmed.Topology.EulerCharacteristic, 0);
+  EXPECT_GT(trimmed.OutlierCount, 0u);
+  const Quality q = Measure(torus, trimmed);
+  EXPECT_LT(q.Distance.Hausdorff / q.Diagonal, 0.005);
+  EXPECT_LT(q.Distance.Mean / q.Diagonal, 0.001);
+}
+
+TEST(SurfaceReconstruction, BadInputIsReported)
+{
+  const SurfaceReconstructionParameters parameters;
+  EXPECT_THROW(ReconstructSurface({}, parameters), InputError);
+  EXPECT_THROW(ReconstructSurface({ Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0) }, parameters), InputError);
+  PointList<3> withNaN = test::SampleSurface(test::Sphere(), 100, 0.0).Clean;
+  withNaN[50].y() = std::nan("");
+  EXPECT_THROW(ReconstructSurface(withNaN, parameters), InputError);
+  withNaN[50].y() = INFINITY;
+  EXPECT_THROW(ReconstructSurface(withNaN, parameters), InputError);
+
+  // Coplanar, collinear, coincident: empty output with a warning, no crash.
+  PointList<3> plane, line, same;
+  for (int i = 0; i < 2000; ++i)
+  {
+    plane.emplace_back(i % 50, i / 50, 0.0);
+    line.emplace_back(i, 2.0 * i, -i);
+    same.emplace_back(1.0, 2.0, 3.0);
+  }
+  for (const PointList<3>* points : { &plane, &line, &same })
+  {
+    const SurfaceReconstructionResult result = ReconstructSurface(*points, parameters);
+    EXPECT_TRUE(result.Surface.Triangles.empty());
+    EXPECT_FALSE(result.Warnings.empty());
+  }
+}
+
+TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
+{
+  // A hemisphere: Cocone's manifold extraction deletes triangles at boundary edges.
+  test::SurfaceSample sample = test::SampleSurface(test::Sphere(), 20000, 0.002, 9);
+  PointList<3> half;
+  for (const Vec3& p : sample.Noisy)
+  {
+    if (p.z() > 0.0)
+    {
+      half.push_back(p);
+    }
+  }
+  const SurfaceReconstructionResult result = ReconstructSurface(half, SurfaceReconstructionParameters{});
+  EXPECT_FALSE(result.Topology.IsClosedManifold());
+  ASSERT_FALSE(result.Warnings.empty());
+}
+
+TEST(SurfaceReconstruction, DuplicatesAndHugeMagnitudesAreHandled)
+{
+  const test::SurfaceSample sample = ThesisSample(test::Sphere(), 10000, 0.003);
+  PointList<3> doubled = sample.Noisy;
+  doubled.insert(doubled.end(), sample.Noisy.begin(), sample.Noisy.end());
+  const SurfaceReconstructionResult twice = ReconstructSurface(doubled, SurfaceReconstructionParameters{});
+  EXPECT_TRUE(twice.Topology.IsClosedManifold());
+  EXPECT_EQ(twice.Topology.EulerCharacteristic, 2);
+  for (const double scale : { 1e9, 1e-9 })
+  {
+    PointList<3> scaled;
+    for (const Vec3& p : sample.Noisy)
+    {
+      scaled.push_back(scale * p + Vec3(scale, 0.0, 0.0));
+    }
+    const SurfaceReconstructionResult result = ReconstructSurface(scaled, SurfaceReconstructionParameters{});
+    EXPECT_TRUE(result.Topology.IsClosedManifold()) << scale;
+    EXPECT_EQ(result.Topology.EulerCharacteristic, 2) << scale;
+    EXPECT_NEAR(result.FeatureSize / scale, 1.0, 0.25) << scale;
+  }
+}
+
+TEST(SurfaceReconstruction, ProgressCanAbort)
+{
+  const test::SurfaceSample sample = ThesisSample(test::Sphere(), 5000, 0.003);
+  int calls = 0;
+  EXPECT_THROW(ReconstructSurface(sample.Noisy, SurfaceReconstructionParameters{}, [&](double) { return ++calls < 3; }), Aborted);
+}
