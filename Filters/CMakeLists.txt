@@ -1,5 +1,6 @@
 # The VTK module Faithful::Filters: thin adapters between vtkPolyData and the cores.
 set(classes
+  vtkCoconeNoisySurface
   vtkDelPSCMesher
   vtkLipschitzChewMesher
   vtkNoisyCurveReconstruction)

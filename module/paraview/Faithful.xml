@@ -222,6 +222,240 @@
         <ShowInMenu category="Faithful"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="CoconeNoisySurface"
+                 class="vtkCoconeNoisySurface"
+                 label="Cocone Noisy Surface">
+      <Documentation
+          short_help="Closed surface from noisy 3D samples."
+          long_help="Reconstructs the closed surface sampled, with noise, by a point set (Poon's thesis, chapters 4-5): centre points, pruning, Cocone with estimated normals, manifold extraction.">
+        For each sample a centre point and a normal are estimated from an initial ball,
+        a coarse ball grown with its thinnest slab, and the shortest refined cylinder
+        tilted within Max Tilt Angle of the slab normal. Centres are pruned and Cocone,
+        with the estimated normals in place of the poles, triangulates them; manifold
+        extraction keeps the outer boundary of each component. Lengths are in units of
+        the minimum local feature size (Feature Size; 0 estimates it). The result does
+        not depend on the position, orientation or scale of the input.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Documentation short_help="Noisy samples of a closed surface.">
+          Any point set; only its points are used. At least 4 points.
+        </Documentation>
+      </InputProperty>
+
+      <DoubleVectorProperty name="FeatureSize"
+                            command="SetFeatureSize"
+                            label="Feature Size"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation short_help="Minimum local feature size, in input units (0 = estimate).">
+          The length unit of the theory: every other length is measured in it. 0 (default) estimates it from the pole distances of a pilot reconstruction; the value used is in the FeatureSize field data of the surface.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Omega"
+                            command="SetOmega"
+                            label="Omega"
+                            number_of_elements="1"
+                            default_values="2">
+        <DoubleRangeDomain name="range" min="0.01" max="4"/>
+        <Documentation short_help="Initial ball: the ln^Omega n nearest samples.">
+          The thesis allows any Omega &gt; 0. Default 2 (measured).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Gamma"
+                            command="SetGamma"
+                            label="Gamma"
+                            number_of_elements="1"
+                            default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation short_help="Coarse ball starts at r_p = radius(initial)^Gamma.">
+          r_p = radius(initial(p))^Gamma in feature-size units; the refined tube has radius r_p / 4. The thesis asks Gamma &lt;= 1/8, impractical at real n; default 1/2 (measured).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="Rho"
+                            command="SetRho"
+                            label="Rho"
+                            number_of_elements="1"
+                            default_values="3"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="1000"/>
+        <Documentation short_help="Coarse radius to slab width ratio.">
+          The coarse ball grows until its radius is at least Rho times the width of its thinnest slab. Thesis: Rho &gt;= 20; default 3 (measured).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="CoarseGrowthFactor"
+                            command="SetCoarseGrowthFactor"
+                            label="Coarse Growth Factor"
+                            number_of_elements="1"
+                            default_values="1.25"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1.01" max="4"/>
+        <Documentation short_help="Ratio between successive coarse radii.">
+          Thesis: 2 (doubling). Default 1.25.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxCoarseRadius"
+                            command="SetMaxCoarseRadius"
+                            label="Max Coarse Radius"
+                            number_of_elements="1"
+                            default_values="0.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Documentation short_help="Largest coarse radius, feature-size units.">
+          Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxTiltAngle"
+                            command="SetMaxTiltAngle"
+                            label="Max Tilt Angle"
+                            number_of_elements="1"
+                            default_values="18"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="45"/>
+        <Documentation short_help="Tilt range of the refined cylinder, degrees.">
+          Thesis: pi/10 = 18 degrees.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="PruningExponent"
+                            command="SetPruningExponent"
+                            label="Pruning Exponent"
+                            number_of_elements="1"
+                            default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.05" max="2"/>
+        <Documentation short_help="Pruning radius = Pruning Scale * r_p^exponent.">
+          Thesis: 1/8. Default 1 (measured).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="PruningScale"
+                            command="SetPruningScale"
+                            label="Pruning Scale"
+                            number_of_elements="1"
+                            default_values="0.3">
+        <DoubleRangeDomain name="range" min="0.01" max="10"/>
+        <Documentation short_help="Pruning radius factor (feature-size units).">
+          Thesis: 1. Default 0.3: smaller gives a denser mesh.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="EstimateAllCenters"
+                         command="SetEstimateAllCenters"
+                         label="Estimate All Centers"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation short_help="Estimate every centre before pruning (the thesis).">
+          Off (default): prune while estimating, one estimation per selected centre.
+        </Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="CoconeAngle"
+                            command="SetCoconeAngle"
+                            label="Cocone Angle"
+                            number_of_elements="1"
+                            default_values="22.5"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="60"/>
+        <Documentation short_help="Cocone theta, degrees (thesis: 22.5).">
+          Half-width of the cocone band around the tangent plane.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="MaxCoconeAngle"
+                            command="SetMaxCoconeAngle"
+                            label="Max Cocone Angle"
+                            number_of_elements="1"
+                            default_values="34.37746770784939"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="60"/>
+        <Documentation short_help="Widest theta tried when the thesis's gives no closed manifold.">
+          Beyond the thesis; a value &lt;= Cocone Angle keeps a single pass.
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="SharpEdgeAngle"
+                            command="SetSharpEdgeAngle"
+                            label="Sharp Edge Angle"
+                            number_of_elements="1"
+                            default_values="270"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="180" max="360"/>
+        <Documentation short_help="Gap between triangles above which an edge is sharp, degrees.">
+          Manifold extraction deletes triangles at sharp edges (thesis: 270).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <DoubleVectorProperty name="TrimmingFraction"
+                            command="SetTrimmingFraction"
+                            label="Trimming Fraction"
+                            number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation short_help="Fraction of samples slabs and cylinders may leave out.">
+          Beyond the thesis: 0 is its bounded noise; 0.1-0.2 for Gaussian noise and outliers (which are then rejected).
+        </Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="FeatureSizeIterations"
+                         command="SetFeatureSizeIterations"
+                         label="Feature Size Iterations"
+                         number_of_elements="1"
+                         default_values="2"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="10"/>
+        <Documentation short_help="Rounds of the feature-size estimate.">
+          Used when Feature Size is 0.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="NumberOfThreads"
+                         command="SetNumberOfThreads"
+                         label="Number Of Threads"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+        <Documentation short_help="Threads for the estimation (0 = all cores).">
+          The result does not depend on it.
+        </Documentation>
+      </IntVectorProperty>
+
+      <OutputPort index="0" name="Surface">
+        <Documentation>
+          The triangle mesh, oriented outwards, with point data Normals and
+          SourceSampleId; field data FeatureSize, FeatureSizeEstimated, CoconeAngleUsed,
+          NotConverged, Outliers, Closed, Components, EulerCharacteristic.
+        </Documentation>
+      </OutputPort>
+      <OutputPort index="1" name="Center Points">
+        <Documentation>
+          Every estimated centre point with EstimatedNormal, InitialRadius, CoarseRadius,
+          CoarseWidth, TubeRadius, CylinderHeight, RefinedCount, CoarseConverged,
+          Selected (1 selected, 0 pruned, 2 outlier) and SourceSampleId.
+        </Documentation>
+      </OutputPort>
+      <Hints>
+        <ShowInMenu category="Faithful"/>
+      </Hints>
+    </SourceProxy>
+
     <SourceProxy name="DelPSCMesher"
                  class="vtkDelPSCMesher"
                  label="DelPSC Mesher">

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Point estimation for surfaces (thesis section 5.1): slabs and cylinders.
 //
-// Two places depart from the letter of the thesis, both for speed, both measured
-// (TestCenterPoints3):
+// Three places depart from the letter of the thesis, two for speed, measured
+// (TestSurfaceReconstruction), one for thin parts of real shapes:
 //  - the slab of coarse(s): the thesis allows a 2-approximation of the minimum-width
 //    slab; here the direction is the smallest principal axis of the samples, polished by
 //    a compass search on the width itself (the width is what the Rho rule reads);
@@ -10,7 +10,11 @@
 //    the thesis's running-time bottleneck), a polar grid of 37 directions within MaxTilt
 //    of the slab normal, then a compass search with halving steps from the best of them.
 //    The grid is finer than the thesis's caps whenever MaxTilt / 3 < sqrt(r_s), i.e.
-//    always at practical r_s; the test compares the result with 4000 directions.
+//    always at practical r_s; the test compares the result with 2000 directions;
+//  - C_s(l) holds only samples of the sheet of s: along the slab normal, the run of tube
+//    samples around s without a gap wider than the tube radius. Where coarse(s) reaches
+//    the other side of a thin part (an ear of the bunny) the samples beyond the gap
+//    belong to another sheet.
 #include "CenterPoints/EstimatorDriver.h"
 
 #include <Eigen/Eigenvalues>
@@ -87,6 +91,34 @@ Extent ExtentOf(std::vector<double>& values, double trim)
   e.Low = values[cut];
   std::nth_element(values.begin(), values.end() - 1 - cut, values.end());
   e.High = *(values.end() - 1 - cut);
+  return e;
+}
+
+/// The extent of the run of values around 0 (the sample itself) in which no two
+/// consecutive values are more than `gap` apart, trimmed like ExtentOf.
+Extent RunExtentOf(std::vector<double>& values, double gap, double trim)
+{
+  if (values.empty())
+  {
+    return ExtentOf(values, trim);
+  }
+  std::sort(values.begin(), values.end());
+  auto at = std::lower_bound(values.begin(), values.end(), 0.0);
+  std::size_t low = static_cast<std::size_t>(std::min(at, values.end() - 1) - values.begin());
+  std::size_t high = low;
+  while (low > 0 && values[low] - values[low - 1] <= gap)
+  {
+    --low;
+  }
+  while (high + 1 < values.size() && values[high + 1] - values[high] <= gap)
+  {
+    ++high;
+  }
+  Extent e;
+  e.Count = high - low + 1;
+  const std::size_t cut = static_cast<std::size_t>(std::floor(0.5 * trim * e.Count));
+  e.Low = values[low + cut];
+  e.High = values[high - cut];
   return e;
 }
 
@@ -231,11 +263,26 @@ void RefineNeighbourhood<3>(const NeighbourhoodIndex<3>& index, const Vec3& s,
   // Only samples within tube + radius * sin(MaxTilt) of the untilted axis can enter a
   // tilted tube.
   const double reach = tube + radius * std::sin(maxTilt);
+  // The sheet of s: along the untilted axis, the run of tube samples around s without a
+  // gap wider than the tube radius; candidates beyond it (by more than a tube radius)
+  // are on another sheet, where coarse(s) reaches across a thin part of the surface.
+  along.clear();
+  for (const Vec3& q : offsets)
+  {
+    const double h = q.dot(n);
+    if (q.squaredNorm() - h * h <= tube * tube)
+    {
+      along.push_back(h);
+    }
+  }
+  const Extent sheet = RunExtentOf(along, tube, 0.0);
+  const double sheetLow = sheet.Low - tube;
+  const double sheetHigh = sheet.High + tube;
   candidates.clear();
   for (const Vec3& q : offsets)
   {
     const double h = q.dot(n);
-    if (q.squaredNorm() - h * h <= reach * reach)
+    if (q.squaredNorm() - h * h <= reach * reach && h >= sheetLow && h <= sheetHigh)
     {
       candidates.push_back(q);
     }

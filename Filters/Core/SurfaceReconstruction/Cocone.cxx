@@ -349,7 +349,7 @@ std::vector<Triangle> ExtractManifold(const PointList<3>& points, std::vector<Tr
     }
     if (angles.size() == 1)
     {
-      return true;
+      return parameters.BoundaryEdgesAreSharp;
     }
     std::sort(angles.begin(), angles.end());
     double widest = twoPi - angles.back() + angles.front();

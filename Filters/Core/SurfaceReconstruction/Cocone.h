@@ -26,6 +26,10 @@ struct CoconeParameters
   /// An edge is sharp when two consecutive triangles around it are more than this apart
   /// (or it has one triangle); triangles at sharp edges are deleted (thesis: 3 pi / 2).
   double SharpAngle = 4.71238898038468985;
+  /// The thesis: an edge of one triangle is sharp too. A single missing restricted
+  /// triangle then opens a hole that the deletion widens until nothing is left; false
+  /// deletes at folds only and lets holes through (the fallback of the pipeline).
+  bool BoundaryEdgesAreSharp = true;
 };
 
 struct CoconeReport

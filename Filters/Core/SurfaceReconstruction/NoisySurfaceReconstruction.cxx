@@ -59,7 +59,8 @@ std::vector<std::uint32_t> ScanOrder(std::size_t n)
 
 double PruningRadius(const CenterPoint<3>& c, double unit, const SurfaceReconstructionParameters& parameters)
 {
-  return unit * parameters.PruningScale * std::pow(c.InitialRadius / unit, parameters.PruningExponent);
+  return std::max(unit * parameters.PruningScale * std::pow(c.InitialRadius / unit, parameters.PruningExponent),
+    parameters.PruningHeightFactor * c.Height);
 }
 
 Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstructionParameters& parameters,
@@ -349,20 +350,30 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   const CoconeCandidateSet candidates = CoconeCandidates(points, normals, maxTheta, &result.Cocone, coconeProgress);
   std::vector<Triangle> triangles;
   const int steps = maxTheta > cocone.Theta ? std::max(1, cocone.ThetaSteps) : 0;
-  for (int step = 0; step <= steps; ++step)
+  // Last, when no theta gave a closed manifold: the extraction that keeps holes open
+  // (at the widest theta), so that a surface with holes comes out rather than nothing.
+  const bool fallback = cocone.BoundaryEdgesAreSharp;
+  std::pair<int, std::size_t> bestScore{ 0, 0 };
+  for (int step = 0; step <= steps + (fallback ? 1 : 0); ++step)
   {
-    const double theta = cocone.Theta + (maxTheta - cocone.Theta) * step / std::max(1, steps);
+    const bool holes = step > steps;
+    const double theta = holes ? maxTheta : cocone.Theta + (maxTheta - cocone.Theta) * step / std::max(1, steps);
     CoconeReport report = result.Cocone;
     std::vector<Triangle> w = candidates.At(theta);
     report.Candidates = w.size();
-    std::vector<Triangle> extracted = ExtractManifold(points, std::move(w), cocone, &report);
+    CoconeParameters extraction = cocone;
+    extraction.BoundaryEdgesAreSharp = !holes && cocone.BoundaryEdgesAreSharp;
+    std::vector<Triangle> extracted = ExtractManifold(points, std::move(w), extraction, &report);
     const MeshTopology topology = AnalyzeTopology(extracted);
     const bool closed = topology.IsClosedManifold() && report.OrientationConflicts == 0;
     // Accept a closed manifold through all points but those pruning left in clusters
-    // (a hundredth, at most); otherwise keep the result with the most triangles.
+    // (a hundredth, at most); otherwise keep the best seen: closed before open, then
+    // the most triangles.
     const bool complete = closed && topology.Vertices * 100 >= points.size() * 99;
-    if (step == 0 || extracted.size() > triangles.size() || complete)
+    const std::pair<int, std::size_t> score{ complete ? 2 : closed ? 1 : 0, extracted.size() };
+    if (step == 0 || score > bestScore)
     {
+      bestScore = score;
       triangles = std::move(extracted);
       report.ThetaUsed = theta;
       result.Cocone = report;

@@ -28,6 +28,11 @@ struct SurfaceReconstructionParameters
   /// feature-size units. Thesis: exponent 1/8, scale 1 (Lemmas 5.5.2, 5.5.3).
   double PruningExponent = 1.0;
   double PruningScale = 0.3;
+  /// Beyond the thesis: the pruning radius is at least this times the height of the
+  /// centre's cylinder (the local thickness of the noise band, 2 delta under the thesis's
+  /// model), so that the selected centres stay farther apart than the noise even where
+  /// r_p is small (sparse or small-n input). 0: the thesis's radius alone.
+  double PruningHeightFactor = 1.0;
   /// true: estimate the centre of every sample, then prune the centres (the thesis).
   /// false: prune while estimating — samples are scanned in order and a centre is
   /// estimated only for a sample not yet deleted; a selection deletes the samples within

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "vtkCoconeNoisySurface.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
+#include "vtkFaithfulFilterSupport.h"
+
+#include <limits>
+
+vtkStandardNewMacro(vtkCoconeNoisySurface);
+
+namespace
+{
+template <class ArrayT>
+vtkSmartPointer<ArrayT> NamedArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+} // namespace
+
+vtkCoconeNoisySurface::vtkCoconeNoisySurface()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+  const faithful::SurfaceReconstructionParameters defaults;
+  this->FeatureSize = defaults.Estimation.FeatureSize;
+  this->Omega = defaults.Estimation.Omega;
+  this->Gamma = defaults.Estimation.Gamma;
+  this->Rho = defaults.Estimation.Rho;
+  this->CoarseGrowthFactor = defaults.Estimation.CoarseGrowth;
+  this->MaxCoarseRadius = defaults.Estimation.MaxCoarseRadius;
+  this->MaxTiltAngle = vtkMath::DegreesFromRadians(defaults.Estimation.MaxTilt);
+  this->PruningExponent = defaults.PruningExponent;
+  this->PruningScale = defaults.PruningScale;
+  this->EstimateAllCenters = defaults.EstimateAllCenters;
+  this->CoconeAngle = vtkMath::DegreesFromRadians(defaults.Cocone.Theta);
+  this->MaxCoconeAngle = vtkMath::DegreesFromRadians(defaults.Cocone.MaxTheta);
+  this->SharpEdgeAngle = vtkMath::DegreesFromRadians(defaults.Cocone.SharpAngle);
+  this->TrimmingFraction = defaults.Estimation.TrimmingFraction;
+  this->FeatureSizeIterations = defaults.FeatureSizeIterations;
+  this->NumberOfThreads = static_cast<int>(defaults.Estimation.Threads);
+}
+
+void vtkCoconeNoisySurface::UseThesisConstants()
+{
+  this->Gamma = 1.0 / 8.0;
+  this->Rho = 20.0;
+  this->CoarseGrowthFactor = 2.0;
+  this->PruningExponent = 1.0 / 8.0;
+  this->PruningScale = 1.0;
+  this->EstimateAllCenters = true;
+  this->CoconeAngle = 22.5;
+  this->MaxCoconeAngle = 0.0;
+  this->Modified();
+}
+
+int vtkCoconeNoisySurface::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+int vtkCoconeNoisySurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  vtkPolyData* surfaceOutput = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* centersOutput = vtkPolyData::GetData(outputVector, 1);
+  this->UsedFeatureSize = 0.0;
+  if (!input || !surfaceOutput || !centersOutput)
+  {
+    vtkErrorMacro("Missing input or output data object.");
+    return 0;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (n < MinimumNumberOfSamples)
+  {
+    vtkErrorMacro("The input has " << n << " points; a surface needs at least "
+                                   << MinimumNumberOfSamples << " samples.");
+    return 1;
+  }
+  if (n >= static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    vtkErrorMacro("The input has " << n << " points, more than this filter indexes.");
+    return 1;
+  }
+  if (input->GetNumberOfCells() > 0 && input->GetNumberOfCells() != input->GetNumberOfPoints())
+  {
+    vtkWarningMacro("The input's cells are ignored: every point is used as a sample.");
+  }
+  faithful::PointList<3> samples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    input->GetPoint(i, samples[i].data());
+  }
+
+  faithful::SurfaceReconstructionParameters parameters;
+  parameters.Estimation.FeatureSize = this->FeatureSize;
+  parameters.Estimation.Omega = this->Omega;
+  parameters.Estimation.Gamma = this->Gamma;
+  parameters.Estimation.Rho = this->Rho;
+  parameters.Estimation.CoarseGrowth = this->CoarseGrowthFactor;
+  parameters.Estimation.MaxCoarseRadius = this->MaxCoarseRadius;
+  parameters.Estimation.MaxTilt = vtkMath::RadiansFromDegrees(this->MaxTiltAngle);
+  parameters.Estimation.TrimmingFraction = this->TrimmingFraction;
+  parameters.Estimation.Threads = static_cast<unsigned>(this->NumberOfThreads);
+  parameters.PruningExponent = this->PruningExponent;
+  parameters.PruningScale = this->PruningScale;
+  parameters.EstimateAllCenters = this->EstimateAllCenters;
+  parameters.Cocone.Theta = vtkMath::RadiansFromDegrees(this->CoconeAngle);
+  parameters.Cocone.MaxTheta = vtkMath::RadiansFromDegrees(this->MaxCoconeAngle);
+  parameters.Cocone.SharpAngle = vtkMath::RadiansFromDegrees(this->SharpEdgeAngle);
+  parameters.FeatureSizeIterations = this->FeatureSizeIterations;
+
+  faithful::SurfaceReconstructionResult result;
+  if (!faithful::vtk::RunCore(this, [&] {
+        result = faithful::ReconstructSurface(samples, parameters, [this](double fraction) {
+          this->UpdateProgress(fraction);
+          return this->GetAbortExecute() == 0;
+        });
+      }))
+  {
+    return 1;
+  }
+  this->UsedFeatureSize = result.FeatureSize;
+  faithful::vtk::ReportWarnings(this, result.Warnings);
+
+  // Port 0: the surface.
+  faithful::vtk::FromTriangleMesh(result.Surface, surfaceOutput);
+  const vtkIdType m = static_cast<vtkIdType>(result.Surface.Points.size());
+  auto normals = NamedArray<vtkDoubleArray>("Normals", 3, m);
+  auto surfaceSamples = NamedArray<vtkIdTypeArray>("SourceSampleId", 1, m);
+  for (vtkIdType v = 0; v < m; ++v)
+  {
+    normals->SetTuple(v, result.SurfaceNormals[v].data());
+    surfaceSamples->SetValue(v, result.CenterSample[result.SurfaceCenter[v]]);
+  }
+  surfaceOutput->GetPointData()->SetNormals(normals);
+  surfaceOutput->GetPointData()->AddArray(surfaceSamples);
+  using faithful::vtk::AddFieldValue;
+  AddFieldValue(surfaceOutput, "FeatureSize", result.FeatureSize);
+  AddFieldValue(surfaceOutput, "FeatureSizeEstimated", result.FeatureSizeEstimated ? 1.0 : 0.0);
+  AddFieldValue(surfaceOutput, "CoconeAngleUsed", vtkMath::DegreesFromRadians(result.Cocone.ThetaUsed));
+  AddFieldValue(surfaceOutput, "NotConverged", static_cast<double>(result.NotConverged));
+  AddFieldValue(surfaceOutput, "Outliers", static_cast<double>(result.OutlierCount));
+  AddFieldValue(surfaceOutput, "Closed", result.Topology.IsClosedManifold() ? 1.0 : 0.0);
+  AddFieldValue(surfaceOutput, "Components", static_cast<double>(result.Topology.Components));
+  AddFieldValue(surfaceOutput, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
+
+  // Port 1: the centre points.
+  const vtkIdType c = static_cast<vtkIdType>(result.Centers.size());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(c);
+  auto estimated = NamedArray<vtkDoubleArray>("EstimatedNormal", 3, c);
+  auto initialRadius = NamedArray<vtkDoubleArray>("InitialRadius", 1, c);
+  auto coarseRadius = NamedArray<vtkDoubleArray>("CoarseRadius", 1, c);
+  auto coarseWidth = NamedArray<vtkDoubleArray>("CoarseWidth", 1, c);
+  auto tube = NamedArray<vtkDoubleArray>("TubeRadius", 1, c);
+  auto height = NamedArray<vtkDoubleArray>("CylinderHeight", 1, c);
+  auto count = NamedArray<vtkIntArray>("RefinedCount", 1, c);
+  auto converged = NamedArray<vtkUnsignedCharArray>("CoarseConverged", 1, c);
+  auto selected = NamedArray<vtkUnsignedCharArray>("Selected", 1, c);
+  auto sampleIds = NamedArray<vtkIdTypeArray>("SourceSampleId", 1, c);
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType i = 0; i < c; ++i)
+  {
+    const faithful::CenterPoint<3>& center = result.Centers[i];
+    points->SetPoint(i, center.Center.data());
+    estimated->SetTuple(i, center.Normal.data());
+    initialRadius->SetValue(i, center.InitialRadius);
+    coarseRadius->SetValue(i, center.CoarseRadius);
+    coarseWidth->SetValue(i, center.CoarseWidth);
+    tube->SetValue(i, center.Width);
+    height->SetValue(i, center.Height);
+    count->SetValue(i, static_cast<int>(center.RefinedCount));
+    converged->SetValue(i, center.CoarseConverged ? 1 : 0);
+    selected->SetValue(i, static_cast<unsigned char>(result.Selected[i]));
+    sampleIds->SetValue(i, result.CenterSample[i]);
+    verts->InsertNextCell(1, &i);
+  }
+  centersOutput->SetPoints(points);
+  centersOutput->SetVerts(verts);
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ estimated, initialRadius, coarseRadius,
+         coarseWidth, tube, height, count, converged, selected, sampleIds })
+  {
+    centersOutput->GetPointData()->AddArray(array);
+  }
+  return 1;
+}
+
+void vtkCoconeNoisySurface::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FeatureSize: " << this->FeatureSize << "\n";
+  os << indent << "Omega: " << this->Omega << "\n";
+  os << indent << "Gamma: " << this->Gamma << "\n";
+  os << indent << "Rho: " << this->Rho << "\n";
+  os << indent << "CoarseGrowthFactor: " << this->CoarseGrowthFactor << "\n";
+  os << indent << "MaxCoarseRadius: " << this->MaxCoarseRadius << "\n";
+  os << indent << "MaxTiltAngle: " << this->MaxTiltAngle << "\n";
+  os << indent << "PruningExponent: " << this->PruningExponent << "\n";
+  os << indent << "PruningScale: " << this->PruningScale << "\n";
+  os << indent << "EstimateAllCenters: " << this->EstimateAllCenters << "\n";
+  os << indent << "CoconeAngle: " << this->CoconeAngle << "\n";
+  os << indent << "MaxCoconeAngle: " << this->MaxCoconeAngle << "\n";
+  os << indent << "SharpEdgeAngle: " << this->SharpEdgeAngle << "\n";
+  os << indent << "TrimmingFraction: " << this->TrimmingFraction << "\n";
+  os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";
+}

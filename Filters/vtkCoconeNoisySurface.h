@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkCoconeNoisySurface
+ * @brief   Closed surface from noisy 3D samples (Poon's thesis, chapters 4-5).
+ *
+ * Every input point is a noisy sample of a smooth closed surface (one or several
+ * components). For a sample p a centre point p* and a normal are estimated from three
+ * neighbourhoods: initial(p), the ball of the ln^Omega n nearest samples; coarse(p),
+ * started at r_p = radius(initial(p))^Gamma and grown until radius >= Rho * width of its
+ * thinnest slab; refined(p), the shortest cylinder of radius r_p / 4 whose axis is within
+ * MaxTiltAngle of the slab normal. Centres are pruned (a selected centre deletes those
+ * within PruningScale * r_p^PruningExponent) and Cocone, with the estimated normals in
+ * place of the poles, triangulates the survivors; manifold extraction deletes triangles
+ * at sharp edges and keeps the outer boundary of each component.
+ *
+ * Lengths are in units of the minimum local feature size, FeatureSize (0 = estimate it
+ * from the data: see README). The output does not depend on the position, orientation
+ * or scale of the input. The thesis's asymptotic constants are impractical at real n;
+ * the defaults are measured (README), and UseThesisConstants() selects the thesis's.
+ *
+ * Input: any vtkPointSet; only its points are used.
+ * Output port 0: the triangle mesh, oriented with outward normals, point data Normals
+ * (area-weighted from the triangles) and SourceSampleId; field data FeatureSize,
+ * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, Closed, Components,
+ * EulerCharacteristic.
+ * Output port 1: every estimated centre point (one vertex each) with arrays
+ * EstimatedNormal, InitialRadius (r_p), CoarseRadius, CoarseWidth, TubeRadius,
+ * CylinderHeight, RefinedCount, CoarseConverged, Selected (1 selected, 0 pruned,
+ * 2 outlier), SourceSampleId.
+ */
+#ifndef vtkCoconeNoisySurface_h
+#define vtkCoconeNoisySurface_h
+
+#include "FaithfulFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class FAITHFULFILTERS_EXPORT vtkCoconeNoisySurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkCoconeNoisySurface* New();
+  vtkTypeMacro(vtkCoconeNoisySurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The length unit of the theory, the minimum local feature size, in input units.
+   * 0 (default) estimates it (pole distances of a pilot reconstruction);
+   * GetUsedFeatureSize() tells the value used.
+   */
+  vtkSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(FeatureSize, double);
+  ///@}
+
+  ///@{
+  /** initial(p) holds the ln^Omega n nearest samples (thesis: any Omega > 0). Default 2. */
+  vtkSetClampMacro(Omega, double, 0.01, 4.0);
+  vtkGetMacro(Omega, double);
+  ///@}
+
+  ///@{
+  /**
+   * coarse(p) starts at r_p = radius(initial(p))^Gamma (feature-size units); the refined
+   * tube has radius r_p / 4. Thesis: 0 < Gamma <= 1/8. Default 1/2 (measured).
+   */
+  vtkSetClampMacro(Gamma, double, 0.01, 1.0);
+  vtkGetMacro(Gamma, double);
+  ///@}
+
+  ///@{
+  /** coarse(p) grows until radius >= Rho * slab width. Thesis: Rho >= 20. Default 3. */
+  vtkSetClampMacro(Rho, double, 1.0, 1000.0);
+  vtkGetMacro(Rho, double);
+  ///@}
+
+  ///@{
+  /** Ratio between successive radii of coarse(p) (thesis: 2). Default 1.25. */
+  vtkSetClampMacro(CoarseGrowthFactor, double, 1.01, 4.0);
+  vtkGetMacro(CoarseGrowthFactor, double);
+  ///@}
+
+  ///@{
+  /** Largest radius of coarse(p), feature-size units. Default 0.5. */
+  vtkSetClampMacro(MaxCoarseRadius, double, 0.01, 100.0);
+  vtkGetMacro(MaxCoarseRadius, double);
+  ///@}
+
+  ///@{
+  /** Tilt range of refined(p) around the slab normal, degrees. Default 18 (pi/10). */
+  vtkSetClampMacro(MaxTiltAngle, double, 0.0, 45.0);
+  vtkGetMacro(MaxTiltAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Pruning radius = PruningScale * r_p^PruningExponent (feature-size units). Thesis:
+   * exponent 1/8, scale 1. Defaults 1 and 0.3 (measured: a denser output, closer to the
+   * surface, still far sparser than the noise).
+   */
+  vtkSetClampMacro(PruningExponent, double, 0.05, 2.0);
+  vtkGetMacro(PruningExponent, double);
+  vtkSetClampMacro(PruningScale, double, 0.01, 10.0);
+  vtkGetMacro(PruningScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * On: estimate the centre of every sample, then prune (the thesis, O(n) estimations).
+   * Off (default): prune while estimating, one estimation per selected centre (README).
+   */
+  vtkSetMacro(EstimateAllCenters, bool);
+  vtkGetMacro(EstimateAllCenters, bool);
+  vtkBooleanMacro(EstimateAllCenters, bool);
+  ///@}
+
+  ///@{
+  /** Cocone's theta, degrees (thesis: 22.5 = pi/8). */
+  vtkSetClampMacro(CoconeAngle, double, 1.0, 60.0);
+  vtkGetMacro(CoconeAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the thesis: when CoconeAngle gives no closed manifold through the selected
+   * centres, theta is widened in 4 steps up to this angle, degrees. Default 34.4 (0.6
+   * rad); a value <= CoconeAngle keeps the thesis's single pass.
+   */
+  vtkSetClampMacro(MaxCoconeAngle, double, 0.0, 60.0);
+  vtkGetMacro(MaxCoconeAngle, double);
+  ///@}
+
+  ///@{
+  /** Manifold extraction: an edge is sharp above this gap between triangles, degrees (270). */
+  vtkSetClampMacro(SharpEdgeAngle, double, 180.0, 360.0);
+  vtkGetMacro(SharpEdgeAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the thesis (its chapter 6): slabs and cylinders enclose all samples but this
+   * fraction, and outliers are rejected. 0 (default) is the thesis's bounded noise;
+   * 0.1-0.2 for Gaussian noise and outliers (README).
+   */
+  vtkSetClampMacro(TrimmingFraction, double, 0.0, 0.5);
+  vtkGetMacro(TrimmingFraction, double);
+  ///@}
+
+  ///@{
+  /** Rounds of the feature-size estimate when FeatureSize is 0. Default 2. */
+  vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
+  vtkGetMacro(FeatureSizeIterations, int);
+  ///@}
+
+  ///@{
+  /** Threads for the per-sample estimation (0 = all cores). Default 0. */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  /**
+   * The thesis's constants: Gamma 1/8, Rho 20, coarse growth 2, pruning r_p^(1/8),
+   * every centre estimated, a single Cocone pass at 22.5 degrees.
+   */
+  void UseThesisConstants();
+
+  /** Feature size used by the last execution (estimated or given). */
+  vtkGetMacro(UsedFeatureSize, double);
+
+  /** Fewest samples the filter accepts. */
+  static constexpr int MinimumNumberOfSamples = 4;
+
+protected:
+  vtkCoconeNoisySurface();
+  ~vtkCoconeNoisySurface() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  // Defaults are the core's (faithful::SurfaceReconstructionParameters), set by the
+  // constructor.
+  double FeatureSize;
+  double Omega;
+  double Gamma;
+  double Rho;
+  double CoarseGrowthFactor;
+  double MaxCoarseRadius;
+  double MaxTiltAngle;
+  double PruningExponent;
+  double PruningScale;
+  bool EstimateAllCenters;
+  double CoconeAngle;
+  double MaxCoconeAngle;
+  double SharpEdgeAngle;
+  double TrimmingFraction;
+  int FeatureSizeIterations;
+  int NumberOfThreads;
+  double UsedFeatureSize = 0.0;
+
+private:
+  vtkCoconeNoisySurface(const vtkCoconeNoisySurface&) = delete;
+  void operator=(const vtkCoconeNoisySurface&) = delete;
+};
+
+#endif
