@@ -2,6 +2,7 @@
 #include "vtkCoconeNoisySurface.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -102,9 +103,17 @@ int vtkCoconeNoisySurface::RequestData(
     vtkErrorMacro("The input has " << n << " points, more than this filter indexes.");
     return 1;
   }
-  if (input->GetNumberOfCells() > 0 && input->GetNumberOfCells() != input->GetNumberOfPoints())
+  vtkIdType otherCells = 0;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
   {
-    vtkWarningMacro("The input's cells are ignored: every point is used as a sample.");
+    const int type = input->GetCellType(c);
+    otherCells += (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL) ? 0 : 1;
+  }
+  if (otherCells > 0)
+  {
+    vtkWarningMacro("The input has " << otherCells
+                                     << " cells that are not vertices; the cells are ignored and every "
+                                        "point is used as a sample.");
   }
   faithful::PointList<3> samples(n);
   for (vtkIdType i = 0; i < n; ++i)

@@ -7,6 +7,9 @@ target_compile_definitions(FaithfulTestSupport PUBLIC
   "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")
 
 set(faithful_vtk_tests
+  TestCoconeNoisySurface
+  TestCoconeNoisySurfaceBadInput
+  TestCoconeNoisySurfaceInvariance
   TestDelPSCMesher
   TestDelPSCMesherBadInput
   TestDelPSCMesherInvariance
@@ -22,6 +25,7 @@ add_executable(FaithfulFiltersCxxTests ${faithful_vtk_test_sources})
 # Faithful::Core for its mesh checks (topology, self-intersections) on the outputs.
 target_link_libraries(FaithfulFiltersCxxTests PRIVATE Faithful::Filters Faithful::Core FaithfulTestSupport
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms)
+target_include_directories(FaithfulFiltersCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 vtk_module_autoinit(TARGETS FaithfulFiltersCxxTests MODULES Faithful::Filters VTK::IOXML)
 foreach (test IN LISTS faithful_vtk_tests)
   add_test(NAME "Filters.${test}" COMMAND FaithfulFiltersCxxTests ${test})

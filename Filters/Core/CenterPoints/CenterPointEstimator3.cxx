@@ -122,11 +122,31 @@ Extent RunExtentOf(std::vector<double>& values, double gap, double trim)
   return e;
 }
 
-/// An orthonormal frame (t1, t2) of the plane orthogonal to the unit vector n.
-std::array<Vec3, 2> TangentFrame(const Vec3& n)
+/// An orthonormal frame (t1, t2) of the plane orthogonal to the unit vector n, taken from
+/// the points so that it turns with them (the searches below run in this frame: an
+/// axis-aligned frame would make the output depend on the input's orientation): t1 is the
+/// direction of largest spread in the plane, signed by the third moment.
+std::array<Vec3, 2> TangentFrame(const Vec3& n, const PointList<3>& points)
 {
   const Vec3 helper = std::abs(n.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
-  const Vec3 t1 = n.cross(helper).normalized();
+  const Vec3 a = n.cross(helper).normalized();
+  const Vec3 b = n.cross(a);
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  for (const Vec3& q : points)
+  {
+    const Vec2 t(q.dot(a), q.dot(b));
+    spread += t * t.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(spread);
+  const Vec2 major = solver.eigenvectors().col(1);
+  Vec3 t1 = (major.x() * a + major.y() * b).normalized();
+  double skew = 0.0;
+  for (const Vec3& q : points)
+  {
+    const double x = q.dot(t1);
+    skew += x * x * x;
+  }
+  t1 = skew < 0.0 ? Vec3(-t1) : t1;
   return { t1, n.cross(t1) };
 }
 
@@ -212,8 +232,10 @@ Slab<3> DiskSlab<3>(const NeighbourhoodIndex<3>& index, const Vec3& center, doub
   {
     return slab; // every sample coincides
   }
-  const Vec3 n = solver.eigenvectors().col(0);
-  const auto frame = TangentFrame(n);
+  // The normal's sign from the data too: towards the centroid of the ball.
+  Vec3 n = solver.eigenvectors().col(0);
+  n = n.dot(mean) < 0.0 ? Vec3(-n) : n;
+  const auto frame = TangentFrame(n, offsets);
   auto direction = [&](const Vec2& tilt) { return Vec3((n + tilt.x() * frame[0] + tilt.y() * frame[1]).normalized()); };
   auto width = [&](const Vec2& tilt) {
     const Vec3 u = direction(tilt);
@@ -255,7 +277,6 @@ void RefineNeighbourhood<3>(const NeighbourhoodIndex<3>& index, const Vec3& s,
   const double radius = point.CoarseRadius * unit;
   const double maxTilt = std::clamp(parameters.MaxTilt, 0.0, 1.5);
   const Vec3 n = point.Normal;
-  const auto frame = TangentFrame(n);
   thread_local PointList<3> offsets;
   thread_local PointList<3> candidates;
   thread_local std::vector<double> along;
@@ -287,6 +308,7 @@ void RefineNeighbourhood<3>(const NeighbourhoodIndex<3>& index, const Vec3& s,
       candidates.push_back(q);
     }
   }
+  const auto frame = TangentFrame(n, candidates);
   auto direction = [&](const Vec2& tilt) {
     return Vec3((n + tilt.x() * frame[0] + tilt.y() * frame[1]).normalized());
   };

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// vtkCoconeNoisySurface with default parameters: a noisy torus (the thesis's model, noise
+// 0.4% of the diagonal) gives a closed oriented genus-1 manifold near the torus, matching
+// the stored baseline CoconeTorus.vtp; the real scans kitten (genus 1) and bunny vertices
+// (genus 0) give closed manifolds of their genus; the centre-point output has its arrays.
+#include "CoconeTestData.h"
+#include "FaithfulRegression.h"
+#include "FaithfulTestData.h"
+
+#include "Common/TriangleMesh.h"
+#include "vtkCoconeNoisySurface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <iostream>
+
+namespace
+{
+int failures = 0;
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    ++failures;
+    std::cerr << "FAILED: " << what << "\n";
+  }
+}
+
+faithful::TriangleMesh MeshOf(vtkPolyData* data)
+{
+  faithful::TriangleMesh mesh;
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    faithful::Vec3 p;
+    data->GetPoint(i, p.data());
+    mesh.Points.push_back(p);
+  }
+  vtkCellArray* polys = data->GetPolys();
+  polys->InitTraversal();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  while (polys->GetNextCell(count, ids))
+  {
+    if (count == 3)
+    {
+      mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[1]),
+        static_cast<std::uint32_t>(ids[2]) });
+    }
+  }
+  return mesh;
+}
+
+/// Closed manifold with the given Euler characteristic, no self-intersection, point
+/// normals of unit length agreeing with the triangle orientation.
+void CheckSurface(vtkPolyData* surface, long euler, const std::string& name)
+{
+  const faithful::TriangleMesh mesh = MeshOf(surface);
+  const faithful::MeshTopology topology = faithful::AnalyzeTopology(mesh.Triangles);
+  Check(topology.IsClosedManifold(), name + ": closed 2-manifold");
+  Check(topology.EulerCharacteristic == euler, name + ": Euler characteristic " + std::to_string(topology.EulerCharacteristic));
+  Check(topology.Components == 1, name + ": one component");
+  Check(faithful::CountSelfIntersections(mesh) == 0, name + ": no self-intersection");
+  Check(faithful_test::FieldValue(surface, "Closed") == 1.0, name + ": field Closed");
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  Check(normals && normals->GetNumberOfTuples() == surface->GetNumberOfPoints(), name + ": point normals");
+  if (!normals)
+  {
+    return;
+  }
+  const faithful::PointList<3> fromMesh = faithful::VertexNormals(mesh);
+  int disagree = 0;
+  for (vtkIdType i = 0; i < normals->GetNumberOfTuples(); ++i)
+  {
+    const faithful::Vec3 n(normals->GetTuple3(i));
+    disagree += (std::abs(n.norm() - 1.0) < 1e-9 && n.dot(fromMesh[i]) > 0.5) ? 0 : 1;
+  }
+  Check(disagree == 0, name + ": normals follow the orientation (" + std::to_string(disagree) + " disagree)");
+}
+} // namespace
+
+int TestCoconeNoisySurface(int, char*[])
+{
+  // The noisy torus.
+  vtkSmartPointer<vtkPolyData> torus = faithful_test::NoisyTorus(20000, 0.004);
+  vtkNew<vtkCoconeNoisySurface> filter;
+  filter->SetInputData(torus);
+  filter->Update();
+  vtkPolyData* surface = filter->GetOutput(0);
+  CheckSurface(surface, 0, "torus");
+  // Outward: the normals point away from the core circle of the torus.
+  const faithful::test::ImplicitShape shape = faithful::test::Torus();
+  std::vector<double> distances;
+  int inward = 0;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    faithful::Vec3 p;
+    surface->GetPoint(i, p.data());
+    distances.push_back(shape.Distance(p));
+    const faithful::Vec3 n(surface->GetPointData()->GetNormals()->GetTuple3(i));
+    inward += n.dot(faithful::test::Gradient(shape.Function, p, 1e-7)) > 0.0 ? 0 : 1;
+  }
+  Check(inward == 0, "torus: outward normals (" + std::to_string(inward) + " inward)");
+  // Noise amplitude delta = 0.016: vertices are within it, most of them far closer.
+  std::sort(distances.begin(), distances.end());
+  const double delta = 0.004 * 4.04;
+  double mean = 0.0;
+  for (const double d : distances)
+  {
+    mean += d / distances.size();
+  }
+  Check(!distances.empty() && distances.back() < delta, "torus: every vertex within the noise amplitude");
+  Check(!distances.empty() && distances[distances.size() * 99 / 100] < 0.5 * delta, "torus: 99% of the vertices within delta / 2");
+  Check(mean < 0.2 * delta, "torus: mean vertex distance below delta / 5 (" + std::to_string(mean) + ")"); // measured 0.13
+  Check(std::abs(filter->GetUsedFeatureSize() - 0.4) < 0.1, "torus: feature size near 0.4, the minor radius");
+  vtkPolyData* centers = filter->GetOutput(1);
+  for (const char* name : { "EstimatedNormal", "InitialRadius", "CoarseRadius", "CoarseWidth", "TubeRadius",
+         "CylinderHeight", "RefinedCount", "CoarseConverged", "Selected", "SourceSampleId" })
+  {
+    Check(centers->GetPointData()->GetArray(name) != nullptr, std::string("centres: array ") + name);
+  }
+  Check(centers->GetNumberOfVerts() == centers->GetNumberOfPoints(), "centres: one vertex each");
+  vtkDataArray* selected = centers->GetPointData()->GetArray("Selected");
+  vtkIdType selectedCount = 0;
+  for (vtkIdType i = 0; selected && i < selected->GetNumberOfTuples(); ++i)
+  {
+    selectedCount += selected->GetTuple1(i) == 1.0 ? 1 : 0;
+  }
+  Check(selectedCount == surface->GetNumberOfPoints(), "every selected centre is a surface vertex");
+  faithful_test::Tolerance tolerance;
+  tolerance.Position = 1e-6;
+  tolerance.Value = 1e-6;
+  failures += faithful_test::CompareWithBaseline(surface, "CoconeTorus", tolerance);
+
+  // Real scans, noise-free: the kitten (genus 1) and the bunny's vertices (genus 0).
+  for (const auto& [file, euler] : { std::pair<const char*, long>{ "kitten.xyz", 0 }, { "bunny00.off", 2 } })
+  {
+    vtkSmartPointer<vtkPolyData> input = std::string(file).find(".off") != std::string::npos
+      ? faithful_test::ReadOffFile(file) : faithful_test::ReadPointFile(file);
+    vtkPolyData* points = vtkPolyData::New();
+    points->SetPoints(input->GetPoints()); // the samples only: the bunny's faces are not input
+    vtkNew<vtkCoconeNoisySurface> scan;
+    scan->SetInputData(points);
+    points->Delete();
+    scan->Update();
+    CheckSurface(scan->GetOutput(), euler, file);
+  }
+  return failures == 0 ? 0 : 1;
+}
