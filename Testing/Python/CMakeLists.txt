@@ -23,11 +23,16 @@ add_test(NAME Python.DelPSCMesher
 add_test(NAME Python.ExampleImageDelPSC
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py"
     mesh_piecewise_smooth.py delpsc_mesh.png mesh_piecewise_smooth.png)
+add_test(NAME Python.CoconeNoisySurface
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_cocone_noisy_surface.py")
+add_test(NAME Python.ExampleImageCocone
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py"
+    reconstruct_surface.py surface.png reconstruct_surface.png)
 add_test(NAME Python.InstalledPackage
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_installed_package.py"
     "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.NoisyCurveReconstruction Python.ExampleImage Python.InstalledPackage
-  Python.LipschitzChewMesher Python.ExampleImageLipschitz Python.DelPSCMesher Python.ExampleImageDelPSC
+  Python.LipschitzChewMesher Python.ExampleImageLipschitz Python.DelPSCMesher Python.ExampleImageDelPSC Python.CoconeNoisySurface Python.ExampleImageCocone
   PROPERTIES ENVIRONMENT "${faithful_python_env}" TIMEOUT 600 LABELS "Python")
 # The installed-package test installs the whole build: keep it apart from the others.
 set_tests_properties(Python.InstalledPackage PROPERTIES RUN_SERIAL ON)

@@ -55,6 +55,21 @@ public:
   }
   double operator()(const Vec3& p) const
   {
+    std::uint32_t triangle = 0;
+    return this->Closest(p, triangle);
+  }
+
+  /// The triangle nearest to p (0 for a mesh without triangles).
+  std::uint32_t NearestTriangle(const Vec3& p) const
+  {
+    std::uint32_t triangle = 0;
+    this->Closest(p, triangle);
+    return triangle;
+  }
+
+private:
+  double Closest(const Vec3& p, std::uint32_t& triangle) const
+  {
     std::vector<std::uint32_t> ids;
     std::vector<double> d2;
     this->Tree.Nearest(p, 8, ids, d2);
@@ -65,13 +80,18 @@ public:
       {
         const Triangle& tri = this->Mesh.Triangles[t];
         const Vec3 q = ClosestOnTriangle(p, this->Mesh.Points[tri[0]], this->Mesh.Points[tri[1]], this->Mesh.Points[tri[2]]);
-        best = std::min(best, (q - p).norm());
+        const double d = (q - p).norm();
+        if (d <= best)
+        {
+          best = d;
+          triangle = t;
+        }
       }
     }
     return best;
   }
 
-private:
+
   const TriangleMesh& Mesh;
   KdTree<3> Tree;
   std::vector<std::vector<std::uint32_t>> Around;

@@ -1,0 +1,398 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Benchmark: faithful::ReconstructSurface (vtkCoconeNoisySurface's core, default
+// parameters, estimated feature size) beside three CGAL 5.5 reconstructions on the same
+// noisy samples, in one run:
+//   jet+AF       jet_smooth_point_set (k = 24) then advancing_front_surface_reconstruction;
+//   scale-space  Scale_space_surface_reconstruction_3: 4 iterations of its weighted PCA
+//                smoother, then its advancing-front mesher;
+//   Poisson      jet_estimate_normals + mst_orient_normals (k = 18), then
+//                poisson_surface_reconstruction_delaunay at the average spacing (k = 6).
+// Inputs (the thesis's model): uniform area samples of the Stanford bunny (Testing/Data,
+// the ground truth is the mesh itself) and of a genus-2 torus chain (analytic), each
+// moved along the normal uniformly within +-delta; n = 1e4, 1e5, 1e6.
+//
+// Each method runs in its own forked child (peak resident memory is its own; it also
+// measures its output): seconds, peak MB, two-sided Hausdorff and mean distance to the
+// true surface over its diagonal, mean normal error (unsigned, degrees, area-weighted
+// vertex normals against the true normal at the closest point), vertices, closed
+// 2-manifold, components, Euler characteristic. A child is stopped after --timeout
+// seconds (default 600).
+//
+//   BenchmarkCocone [--sizes 10000,100000,1000000] [--timeout S] [--only faithful]
+
+#include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
+
+#include "BenchmarkMeshes.h"
+#include "ForkedRun.h"
+#include "MeshDistance.h"
+#include "NoisySurfaceSamples.h"
+
+#include <CGAL/Advancing_front_surface_reconstruction.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Scale_space_reconstruction_3/Advancing_front_mesher.h>
+#include <CGAL/Scale_space_reconstruction_3/Weighted_PCA_smoother.h>
+#include <CGAL/Scale_space_surface_reconstruction_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/jet_estimate_normals.h>
+#include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/mst_orient_normals.h>
+#include <CGAL/poisson_surface_reconstruction.h>
+#include <CGAL/property_map.h>
+#include <CGAL/version.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <thread>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Vector = Kernel::Vector_3;
+using faithful::PointList;
+using faithful::TriangleMesh;
+using faithful::Vec3;
+
+struct Report
+{
+  double Seconds = 0.0;
+  double PeakMB = 0.0;
+  double Hausdorff = 0.0; ///< over the diagonal
+  double Mean = 0.0;      ///< over the diagonal
+  double NormalError = 0.0;
+  std::uint64_t Vertices = 0;
+  bool Closed = false;
+  std::uint64_t Components = 0;
+  long Euler = 0;
+  char Error[128] = "";
+};
+
+/// The true surface: its distance and normal functions, a dense sample of it, and a
+/// sampler of the thesis's model on it.
+struct Truth
+{
+  std::string Name;
+  std::function<double(const Vec3&)> Distance;
+  std::function<Vec3(const Vec3&)> Normal; ///< at the closest point, either sign
+  std::function<PointList<3>(std::size_t, double)> Sample;
+  PointList<3> Dense;
+  double Diagonal = 0.0;
+  long Euler = 0;
+};
+
+/// Uniform area samples of a mesh, moved along the face normal uniformly within +-delta.
+PointList<3> SampleMesh(const TriangleMesh& mesh, std::size_t n, double delta, unsigned seed, PointList<3>* normals = nullptr)
+{
+  std::vector<double> cumulative;
+  double area = 0.0;
+  for (const faithful::Triangle& t : mesh.Triangles)
+  {
+    area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
+    cumulative.push_back(area);
+  }
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  PointList<3> samples;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t f = std::lower_bound(cumulative.begin(), cumulative.end(), unit(random) * area) - cumulative.begin();
+    const faithful::Triangle& t = mesh.Triangles[std::min(f, mesh.Triangles.size() - 1)];
+    double a = unit(random), b = unit(random);
+    if (a + b > 1.0)
+    {
+      a = 1.0 - a, b = 1.0 - b;
+    }
+    const Vec3& p0 = mesh.Points[t[0]];
+    const Vec3 e1 = mesh.Points[t[1]] - p0, e2 = mesh.Points[t[2]] - p0;
+    const Vec3 normal = e1.cross(e2).normalized();
+    samples.push_back(p0 + a * e1 + b * e2 + delta * (2.0 * unit(random) - 1.0) * normal);
+    if (normals)
+    {
+      normals->push_back(normal);
+    }
+  }
+  return samples;
+}
+
+/// Distances and normal error of an output mesh against the truth, and its topology.
+/// The peak memory includes what the child inherits (samples, the truth).
+void Measure(const TriangleMesh& output, const Truth& truth, Report& report)
+{
+  const faithful::MeshTopology topology = faithful::AnalyzeTopology(output.Triangles);
+  report.Vertices = topology.Vertices;
+  report.Closed = topology.IsClosedManifold();
+  report.Components = topology.Components;
+  report.Euler = topology.EulerCharacteristic;
+  if (output.Triangles.empty())
+  {
+    report.Hausdorff = report.Mean = INFINITY;
+    return;
+  }
+  const faithful::test::DistanceSummary d = faithful::test::MeshToSurface(output, truth.Distance, truth.Dense);
+  report.Hausdorff = d.Hausdorff / truth.Diagonal;
+  report.Mean = d.Mean / truth.Diagonal;
+  // Normal error at the used vertices, against the true normal at the closest point.
+  const PointList<3> normals = faithful::VertexNormals(output);
+  std::vector<char> used(output.Points.size(), 0);
+  for (const faithful::Triangle& t : output.Triangles)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t v = 0; v < output.Points.size(); ++v)
+  {
+    if (!used[v] || normals[v].squaredNorm() == 0.0)
+    {
+      continue;
+    }
+    const double c = std::abs(normals[v].dot(truth.Normal(output.Points[v])));
+    sum += std::acos(std::min(1.0, c)) * 180.0 / 3.14159265358979323846;
+    ++count;
+  }
+  report.NormalError = count ? sum / count : 0.0;
+}
+
+std::vector<Point> ToCgal(const PointList<3>& points)
+{
+  std::vector<Point> out;
+  out.reserve(points.size());
+  for (const Vec3& p : points)
+  {
+    out.emplace_back(p.x(), p.y(), p.z());
+  }
+  return out;
+}
+
+TriangleMesh FromIndexed(const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& facets)
+{
+  TriangleMesh mesh;
+  for (const Point& p : points)
+  {
+    mesh.Points.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (const auto& f : facets)
+  {
+    mesh.Triangles.push_back({ static_cast<std::uint32_t>(f[0]), static_cast<std::uint32_t>(f[1]),
+      static_cast<std::uint32_t>(f[2]) });
+  }
+  return mesh;
+}
+
+TriangleMesh Faithful(const PointList<3>& samples)
+{
+  return faithful::ReconstructSurface(samples, faithful::SurfaceReconstructionParameters{}).Surface;
+}
+
+TriangleMesh JetAdvancingFront(const PointList<3>& samples)
+{
+  std::vector<Point> points = ToCgal(samples);
+  CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, 24);
+  std::vector<std::array<std::size_t, 3>> facets;
+  CGAL::advancing_front_surface_reconstruction(points.begin(), points.end(), std::back_inserter(facets));
+  return FromIndexed(points, facets);
+}
+
+TriangleMesh ScaleSpace(const PointList<3>& samples)
+{
+  const std::vector<Point> points = ToCgal(samples);
+  CGAL::Scale_space_surface_reconstruction_3<Kernel> reconstruction(points.begin(), points.end());
+  reconstruction.increase_scale(4, CGAL::Scale_space_reconstruction_3::Weighted_PCA_smoother<Kernel>());
+  reconstruction.reconstruct_surface(CGAL::Scale_space_reconstruction_3::Advancing_front_mesher<Kernel>());
+  std::vector<Point> smoothed(reconstruction.points_begin(), reconstruction.points_end());
+  std::vector<std::array<std::size_t, 3>> facets(reconstruction.facets_begin(), reconstruction.facets_end());
+  return FromIndexed(smoothed, facets);
+}
+
+TriangleMesh Poisson(const PointList<3>& samples)
+{
+  using PointWithNormal = std::pair<Point, Vector>;
+  std::vector<PointWithNormal> points;
+  for (const Point& p : ToCgal(samples))
+  {
+    points.emplace_back(p, Vector(0, 0, 0));
+  }
+  const auto pointMap = CGAL::First_of_pair_property_map<PointWithNormal>();
+  const auto normalMap = CGAL::Second_of_pair_property_map<PointWithNormal>();
+  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(
+    points, 18, CGAL::parameters::point_map(pointMap).normal_map(normalMap));
+  const auto unoriented = CGAL::mst_orient_normals(points, 18, CGAL::parameters::point_map(pointMap).normal_map(normalMap));
+  points.erase(unoriented, points.end());
+  const double spacing = CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(
+    points, 6, CGAL::parameters::point_map(pointMap));
+  CGAL::Surface_mesh<Point> output;
+  if (!CGAL::poisson_surface_reconstruction_delaunay(points.begin(), points.end(), pointMap, normalMap, output, spacing))
+  {
+    throw faithful::InputError{ "Poisson failed" };
+  }
+  TriangleMesh mesh;
+  for (const auto v : output.vertices())
+  {
+    const Point& p = output.point(v);
+    mesh.Points.emplace_back(p.x(), p.y(), p.z());
+  }
+  for (const auto f : output.faces())
+  {
+    faithful::Triangle t{};
+    int k = 0;
+    for (const auto v : CGAL::vertices_around_face(output.halfedge(f), output))
+    {
+      if (k < 3)
+      {
+        t[k] = static_cast<std::uint32_t>(v.idx());
+      }
+      ++k;
+    }
+    if (k == 3)
+    {
+      mesh.Triangles.push_back(t);
+    }
+  }
+  return mesh;
+}
+
+Truth BunnyTruth(std::string& why)
+{
+  auto mesh = std::make_shared<TriangleMesh>();
+  Truth truth;
+  truth.Name = "bunny";
+  if (!faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", *mesh, why))
+  {
+    return truth;
+  }
+  faithful::Box3 box;
+  for (const Vec3& p : mesh->Points)
+  {
+    box.Add(p);
+  }
+  truth.Diagonal = box.Diagonal();
+  auto distance = std::make_shared<faithful::test::MeshDistance>(*mesh);
+  auto triangleNormals = std::make_shared<PointList<3>>(faithful::TriangleNormals(*mesh));
+  truth.Distance = [mesh, distance](const Vec3& p) { return (*distance)(p); };
+  truth.Normal = [mesh, distance, triangleNormals](const Vec3& p) { return (*triangleNormals)[distance->NearestTriangle(p)]; };
+  truth.Sample = [mesh](std::size_t n, double delta) { return SampleMesh(*mesh, n, delta, 11); };
+  truth.Dense = SampleMesh(*mesh, 100000, 0.0, 77);
+  truth.Euler = 2;
+  return truth;
+}
+
+Truth ChainTruth()
+{
+  Truth truth;
+  truth.Name = "chain2";
+  const faithful::test::ImplicitShape shape = faithful::test::TorusChain(2);
+  truth.Distance = [shape](const Vec3& p) { return faithful::test::DistanceToSurface(shape, p); };
+  truth.Normal = [shape](const Vec3& p) { return Vec3(faithful::test::Gradient(shape.Function, p, 1e-7).normalized()); };
+  truth.Sample = [shape](std::size_t n, double delta) { return faithful::test::SampleSurface(shape, n, delta, 11).Noisy; };
+  truth.Dense = faithful::test::SampleSurface(shape, 100000, 0.0, 78).Clean;
+  faithful::Box3 box;
+  for (const Vec3& p : truth.Dense)
+  {
+    box.Add(p);
+  }
+  truth.Diagonal = box.Diagonal();
+  truth.Euler = -2;
+  return truth;
+}
+
+void PrintRow(const char* method, const Report& r)
+{
+  if (r.Error[0])
+  {
+    std::printf("  %-12s %s\n", method, r.Error);
+    return;
+  }
+  std::printf("  %-12s %8.2f %8.0f %10.5f %10.6f %8.2f %9llu %6s %5llu %5ld\n", method, r.Seconds, r.PeakMB,
+    r.Hausdorff, r.Mean, r.NormalError, static_cast<unsigned long long>(r.Vertices), r.Closed ? "yes" : "no",
+    static_cast<unsigned long long>(r.Components), r.Euler);
+  std::fflush(stdout);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
+  unsigned timeout = 600;
+  std::string only;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
+    {
+      sizes.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string item; std::getline(list, item, ',');)
+      {
+        sizes.push_back(std::stoul(item));
+      }
+    }
+    else if (!std::strcmp(argv[i], "--timeout") && i + 1 < argc)
+    {
+      timeout = static_cast<unsigned>(std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
+    {
+      only = argv[++i];
+    }
+  }
+  std::printf("BenchmarkCocone: CGAL %s, %u hardware threads, timeout %u s per method\n", CGAL_VERSION_STR,
+    std::thread::hardware_concurrency(), timeout);
+  std::string why;
+  std::vector<Truth> truths;
+  truths.push_back(BunnyTruth(why));
+  if (!why.empty())
+  {
+    std::printf("cannot read the bunny: %s\n", why.c_str());
+    return 1;
+  }
+  truths.push_back(ChainTruth());
+  struct Method
+  {
+    const char* Name;
+    TriangleMesh (*Run)(const PointList<3>&);
+  };
+  const Method methods[] = { { "faithful", Faithful }, { "jet+AF", JetAdvancingFront },
+    { "scale-space", ScaleSpace }, { "Poisson", Poisson } };
+  for (const Truth& truth : truths)
+  {
+    const double relative = truth.Name == "bunny" ? 0.0025 : 0.005;
+    for (const std::size_t n : sizes)
+    {
+      const PointList<3> samples = truth.Sample(n, relative * truth.Diagonal);
+      std::printf("\n%s (true chi %ld), n = %zu, uniform noise delta = %.2f%% of the diagonal\n", truth.Name.c_str(),
+        truth.Euler, n, 100.0 * relative);
+      std::printf("  %-12s %8s %8s %10s %10s %8s %9s %6s %5s %5s\n", "method", "seconds", "peak MB", "Haus/diag",
+        "mean/diag", "normal", "vertices", "closed", "comps", "chi");
+      for (const Method& method : methods)
+      {
+        if (!only.empty() && only != method.Name)
+        {
+          continue;
+        }
+        const Report report = faithful::testing::RunInChild<Report>([&] {
+          alarm(timeout);
+          Report r;
+          const auto start = std::chrono::steady_clock::now();
+          const TriangleMesh output = method.Run(samples);
+          r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          r.PeakMB = faithful::testing::PeakMegabytes();
+          alarm(0);
+          Measure(output, truth, r);
+          return r;
+        });
+        PrintRow(method.Name, report);
+      }
+    }
+  }
+  return 0;
+}
