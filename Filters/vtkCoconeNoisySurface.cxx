@@ -2,7 +2,6 @@
 #include "vtkCoconeNoisySurface.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -24,18 +23,7 @@
 
 vtkStandardNewMacro(vtkCoconeNoisySurface);
 
-namespace
-{
-template <class ArrayT>
-vtkSmartPointer<ArrayT> NamedArray(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-} // namespace
+using faithful::vtk::NamedArray;
 
 vtkCoconeNoisySurface::vtkCoconeNoisySurface()
 {
@@ -103,12 +91,7 @@ int vtkCoconeNoisySurface::RequestData(
     vtkErrorMacro("The input has " << n << " points, more than this filter indexes.");
     return 1;
   }
-  vtkIdType otherCells = 0;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int type = input->GetCellType(c);
-    otherCells += (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL) ? 0 : 1;
-  }
+  const vtkIdType otherCells = faithful::vtk::CountNonVertexCells(input);
   if (otherCells > 0)
   {
     vtkWarningMacro("The input has " << otherCells

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkFaithfulFilterSupport.h"
 
+#include "vtkCellType.h"
+#include "vtkDataSet.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -149,6 +152,16 @@ void AddFieldValue(vtkPolyData* output, const char* name, double value)
   array->SetNumberOfTuples(1);
   array->SetValue(0, value);
   output->GetFieldData()->AddArray(array);
+}
+vtkIdType CountNonVertexCells(vtkDataSet* input)
+{
+  vtkIdType others = 0;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int type = input->GetCellType(c);
+    others += (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL) ? 0 : 1;
+  }
+  return others;
 }
 } // namespace vtk
 } // namespace faithful

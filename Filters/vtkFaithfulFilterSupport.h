@@ -6,12 +6,15 @@
 #define vtkFaithfulFilterSupport_h
 
 #include "Common/TriangleMesh.h"
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <functional>
 #include <string>
 #include <vector>
 
 class vtkDataArray;
+class vtkDataSet;
 class vtkObject;
 class vtkPolyData;
 
@@ -38,6 +41,19 @@ void ReportWarnings(vtkObject* self, const std::vector<std::string>& warnings);
 
 /// A one-value double array in the output's field data.
 void AddFieldValue(vtkPolyData* output, const char* name, double value);
+
+/// Number of cells of a point-sample input that are not vertices (they are ignored).
+vtkIdType CountNonVertexCells(vtkDataSet* input);
+/// A new named array of the given shape.
+template <class ArrayT>
+vtkSmartPointer<ArrayT> NamedArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
 } // namespace vtk
 } // namespace faithful
 

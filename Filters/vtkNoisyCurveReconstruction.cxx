@@ -20,6 +20,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "Common/PlaneFit.h"
+#include "vtkFaithfulFilterSupport.h"
 #include "CurveReconstruction/NoisyCurveReconstruction.h"
 
 #include <cmath>
@@ -30,22 +31,8 @@ vtkStandardNewMacro(vtkNoisyCurveReconstruction);
 
 namespace
 {
-template <class ArrayT>
-vtkSmartPointer<ArrayT> NewArray(const char* name, int components, vtkIdType tuples)
-{
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
-  return array;
-}
-
-void AddFieldValue(vtkPolyData* output, const char* name, double value)
-{
-  auto array = NewArray<vtkDoubleArray>(name, 1, 1);
-  array->SetValue(0, value);
-  output->GetFieldData()->AddArray(array);
-}
+using faithful::vtk::AddFieldValue;
+using faithful::vtk::NamedArray;
 
 /// Polylines through centre points: a new point per distinct centre used.
 void WriteCurves(const std::vector<faithful::Polyline>& curves,
@@ -55,10 +42,10 @@ void WriteCurves(const std::vector<faithful::Polyline>& curves,
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
-  auto sampleIds = NewArray<vtkIdTypeArray>("SourceSampleId", 1, 0);
-  auto selectedArray = NewArray<vtkUnsignedCharArray>("Selected", 1, 0);
-  auto curveIds = NewArray<vtkIntArray>("CurveId", 1, 0);
-  auto closed = NewArray<vtkUnsignedCharArray>("Closed", 1, 0);
+  auto sampleIds = NamedArray<vtkIdTypeArray>("SourceSampleId", 1, 0);
+  auto selectedArray = NamedArray<vtkUnsignedCharArray>("Selected", 1, 0);
+  auto curveIds = NamedArray<vtkIntArray>("CurveId", 1, 0);
+  auto closed = NamedArray<vtkUnsignedCharArray>("Closed", 1, 0);
   for (std::size_t c = 0; c < curves.size(); ++c)
   {
     const faithful::Polyline& line = curves[c];
@@ -135,12 +122,7 @@ int vtkNoisyCurveReconstruction::RequestData(
     return 1;
   }
   // Cells are not used: only the points are samples. Say so when there are others.
-  vtkIdType otherCells = 0;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
-  {
-    const int type = input->GetCellType(c);
-    otherCells += (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL) ? 0 : 1;
-  }
+  const vtkIdType otherCells = faithful::vtk::CountNonVertexCells(input);
   if (otherCells > 0)
   {
     vtkWarningMacro("The input has " << otherCells
@@ -247,17 +229,17 @@ int vtkNoisyCurveReconstruction::RequestData(
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(n);
-    auto width = NewArray<vtkDoubleArray>("Width", 1, n);
-    auto height = NewArray<vtkDoubleArray>("Height", 1, n);
-    auto initialRadius = NewArray<vtkDoubleArray>("InitialRadius", 1, n);
-    auto coarseRadius = NewArray<vtkDoubleArray>("CoarseRadius", 1, n);
-    auto coarseWidth = NewArray<vtkDoubleArray>("CoarseWidth", 1, n);
-    auto normals = NewArray<vtkDoubleArray>("Normals", 3, n);
-    auto tangents = NewArray<vtkDoubleArray>("Tangent", 3, n);
-    auto selectedArray = NewArray<vtkUnsignedCharArray>("Selected", 1, n);
-    auto converged = NewArray<vtkUnsignedCharArray>("CoarseConverged", 1, n);
-    auto sampleIds = NewArray<vtkIdTypeArray>("SourceSampleId", 1, n);
-    auto curveIds = NewArray<vtkIntArray>("CurveId", 1, n);
+    auto width = NamedArray<vtkDoubleArray>("Width", 1, n);
+    auto height = NamedArray<vtkDoubleArray>("Height", 1, n);
+    auto initialRadius = NamedArray<vtkDoubleArray>("InitialRadius", 1, n);
+    auto coarseRadius = NamedArray<vtkDoubleArray>("CoarseRadius", 1, n);
+    auto coarseWidth = NamedArray<vtkDoubleArray>("CoarseWidth", 1, n);
+    auto normals = NamedArray<vtkDoubleArray>("Normals", 3, n);
+    auto tangents = NamedArray<vtkDoubleArray>("Tangent", 3, n);
+    auto selectedArray = NamedArray<vtkUnsignedCharArray>("Selected", 1, n);
+    auto converged = NamedArray<vtkUnsignedCharArray>("CoarseConverged", 1, n);
+    auto sampleIds = NamedArray<vtkIdTypeArray>("SourceSampleId", 1, n);
+    auto curveIds = NamedArray<vtkIntArray>("CurveId", 1, n);
     vtkNew<vtkCellArray> verts;
     for (vtkIdType i = 0; i < n; ++i)
     {

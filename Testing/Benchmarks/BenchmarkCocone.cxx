@@ -8,8 +8,9 @@
 //   Poisson      jet_estimate_normals + mst_orient_normals (k = 18), then
 //                poisson_surface_reconstruction_delaunay at the average spacing (k = 6).
 // Inputs (the thesis's model): uniform area samples of the Stanford bunny (Testing/Data,
-// the ground truth is the mesh itself) and of a genus-2 torus chain (analytic), each
-// moved along the normal uniformly within +-delta; n = 1e4, 1e5, 1e6.
+// the ground truth is the mesh itself; delta = 0.1% and 0.25% of the diagonal) and of a
+// genus-2 torus chain (analytic; delta = 0.5%), each moved along the normal uniformly
+// within +-delta; n = 1e4, 1e5, 1e6.
 //
 // Each method runs in its own forked child (peak resident memory is its own; it also
 // measures its output): seconds, peak MB, two-sided Hausdorff and mean distance to the
@@ -363,9 +364,13 @@ int main(int argc, char** argv)
   };
   const Method methods[] = { { "faithful", Faithful }, { "jet+AF", JetAdvancingFront },
     { "scale-space", ScaleSpace }, { "Poisson", Poisson } };
-  for (const Truth& truth : truths)
+  // (shape, noise over the diagonal): the bunny within the reach of n = 1e5 and beyond
+  // it, the genus-2 chain at the largest noise of the tests.
+  const std::pair<const Truth*, double> cases[] = { { &truths[0], 0.001 }, { &truths[0], 0.0025 },
+    { &truths[1], 0.005 } };
+  for (const auto& [truthPointer, relative] : cases)
   {
-    const double relative = truth.Name == "bunny" ? 0.0025 : 0.005;
+    const Truth& truth = *truthPointer;
     for (const std::size_t n : sizes)
     {
       const PointList<3> samples = truth.Sample(n, relative * truth.Diagonal);

@@ -28,6 +28,19 @@ Vec3 ToVec(const Kernel::Point_3& p)
   return Vec3(p.x(), p.y(), p.z());
 }
 
+/// The Delaunay triangulation of the points, each vertex knowing its index (coincident
+/// points keep one vertex).
+Delaunay Triangulate(const PointList<3>& points)
+{
+  std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
+  input.reserve(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i)
+  {
+    input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), i);
+  }
+  return Delaunay(input.begin(), input.end());
+}
+
 /// One end of a Voronoi edge: a Voronoi vertex, or the direction of an unbounded edge.
 struct VoronoiEnd
 {
@@ -65,13 +78,7 @@ CoconeCandidateSet CoconeCandidates(const PointList<3>& points, const PointList<
   {
     return candidates;
   }
-  std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
-  input.reserve(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i)
-  {
-    input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), i);
-  }
-  const Delaunay dt(input.begin(), input.end());
+  const Delaunay dt = Triangulate(points);
   if (dt.dimension() < 3)
   {
     return candidates; // coplanar points: no Voronoi edge crosses a cocone
@@ -165,13 +172,7 @@ std::vector<double> PoleDistances(const PointList<3>& points, const PointList<3>
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double infinity = std::numeric_limits<double>::infinity();
   std::vector<double> distances(points.size(), nan);
-  std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
-  input.reserve(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i)
-  {
-    input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), i);
-  }
-  const Delaunay dt(input.begin(), input.end());
+  const Delaunay dt = Triangulate(points);
   if (dt.dimension() < 3)
   {
     return distances;
