@@ -80,24 +80,13 @@ int vtkCoconeNoisySurface::RequestData(
     return 0;
   }
   const vtkIdType n = input->GetNumberOfPoints();
-  if (n < MinimumNumberOfSamples)
+  const std::string problem = faithful::vtk::CheckSampleCount(input, MinimumNumberOfSamples, "a surface");
+  if (!problem.empty())
   {
-    vtkErrorMacro("The input has " << n << " points; a surface needs at least "
-                                   << MinimumNumberOfSamples << " samples.");
+    vtkErrorMacro(<< problem);
     return 1;
   }
-  if (n >= static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max()))
-  {
-    vtkErrorMacro("The input has " << n << " points, more than this filter indexes.");
-    return 1;
-  }
-  const vtkIdType otherCells = faithful::vtk::CountNonVertexCells(input);
-  if (otherCells > 0)
-  {
-    vtkWarningMacro("The input has " << otherCells
-                                     << " cells that are not vertices; the cells are ignored and every "
-                                        "point is used as a sample.");
-  }
+  faithful::vtk::WarnIgnoredCells(this, input);
   faithful::PointList<3> samples(n);
   for (vtkIdType i = 0; i < n; ++i)
   {

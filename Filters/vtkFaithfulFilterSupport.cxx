@@ -4,6 +4,9 @@
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
 
+#include <limits>
+#include <sstream>
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -153,7 +156,22 @@ void AddFieldValue(vtkPolyData* output, const char* name, double value)
   array->SetValue(0, value);
   output->GetFieldData()->AddArray(array);
 }
-vtkIdType CountNonVertexCells(vtkDataSet* input)
+std::string CheckSampleCount(vtkDataSet* input, vtkIdType minimum, const std::string& what)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::ostringstream message;
+  if (n < minimum)
+  {
+    message << "The input has " << n << " points; " << what << " needs at least " << minimum << " samples.";
+  }
+  else if (n >= static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max()))
+  {
+    message << "The input has " << n << " points, more than this filter indexes.";
+  }
+  return message.str();
+}
+
+void WarnIgnoredCells(vtkObject* self, vtkDataSet* input)
 {
   vtkIdType others = 0;
   for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
@@ -161,7 +179,12 @@ vtkIdType CountNonVertexCells(vtkDataSet* input)
     const int type = input->GetCellType(c);
     others += (type == VTK_VERTEX || type == VTK_POLY_VERTEX || type == VTK_EMPTY_CELL) ? 0 : 1;
   }
-  return others;
+  if (others > 0)
+  {
+    vtkWarningWithObjectMacro(self, "The input has " << others
+                                                     << " cells that are not vertices; they are ignored and "
+                                                        "every point is used as a sample.");
+  }
 }
 } // namespace vtk
 } // namespace faithful

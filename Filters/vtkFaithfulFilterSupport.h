@@ -42,8 +42,13 @@ void ReportWarnings(vtkObject* self, const std::vector<std::string>& warnings);
 /// A one-value double array in the output's field data.
 void AddFieldValue(vtkPolyData* output, const char* name, double value);
 
-/// Number of cells of a point-sample input that are not vertices (they are ignored).
-vtkIdType CountNonVertexCells(vtkDataSet* input);
+/// For the filters whose input is a set of samples: the error message when the input has
+/// fewer than `minimum` points (`what` needs them: "a curve", "a surface") or more than
+/// 32-bit indices reach, else an empty string.
+std::string CheckSampleCount(vtkDataSet* input, vtkIdType minimum, const std::string& what);
+
+/// Warns on self when the sample input has cells other than vertices (they are ignored).
+void WarnIgnoredCells(vtkObject* self, vtkDataSet* input);
 /// A new named array of the given shape.
 template <class ArrayT>
 vtkSmartPointer<ArrayT> NamedArray(const char* name, int components, vtkIdType tuples)

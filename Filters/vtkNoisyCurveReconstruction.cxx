@@ -110,25 +110,13 @@ int vtkNoisyCurveReconstruction::RequestData(
     vtkErrorMacro("The input has no points: nothing to reconstruct.");
     return 1;
   }
-  if (n < MinimumNumberOfSamples)
+  const std::string problem = faithful::vtk::CheckSampleCount(input, MinimumNumberOfSamples, "a curve");
+  if (!problem.empty())
   {
-    vtkErrorMacro("The input has " << n << " points; a curve needs at least "
-                                   << MinimumNumberOfSamples << " samples.");
+    vtkErrorMacro(<< problem);
     return 1;
   }
-  if (n >= static_cast<vtkIdType>(std::numeric_limits<std::uint32_t>::max()))
-  {
-    vtkErrorMacro("The input has " << n << " points, more than this filter indexes.");
-    return 1;
-  }
-  // Cells are not used: only the points are samples. Say so when there are others.
-  const vtkIdType otherCells = faithful::vtk::CountNonVertexCells(input);
-  if (otherCells > 0)
-  {
-    vtkWarningMacro("The input has " << otherCells
-                                     << " cells that are not vertices; they are ignored and "
-                                        "every point is used as a sample.");
-  }
+  faithful::vtk::WarnIgnoredCells(this, input);
 
   faithful::PointList<3> points3(n);
   vtkIdType notFinite = 0;

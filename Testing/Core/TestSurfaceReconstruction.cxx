@@ -271,6 +271,12 @@ struct GenusCase
   int Genus;
 };
 
+/// Names the test cases in ctest (not the bytes of the parameter).
+void PrintTo(const GenusCase& c, std::ostream* os)
+{
+  *os << c.Name;
+}
+
 class ThesisNoiseModel : public ::testing::TestWithParam<GenusCase>
 {
 };

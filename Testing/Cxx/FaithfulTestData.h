@@ -96,6 +96,25 @@ inline vtkSmartPointer<vtkPolyData> Transformed(vtkPolyData* data, vtkTransform*
   return output;
 }
 
+/// The moves of the invariance tests: scaled by 1e-3 and 1e3 (and translated), rotated.
+struct Move
+{
+  const char* Name;
+  double Scale;
+  double Angle; ///< degrees, about (1, 2, 3)
+};
+constexpr Move InvarianceMoves[] = { { "x1e-3", 1e-3, 0.0 }, { "x1e3", 1e3, 0.0 }, { "rotated", 1.0, 37.0 } };
+
+/// A copy of data moved: translated by (17, -3, 5) * scale, rotated, scaled.
+inline vtkSmartPointer<vtkPolyData> Moved(vtkPolyData* data, const Move& move)
+{
+  vtkNew<vtkTransform> transform;
+  transform->Translate(17.0 * move.Scale, -3.0 * move.Scale, 5.0 * move.Scale);
+  transform->RotateWXYZ(move.Angle, 1.0, 2.0, 3.0);
+  transform->Scale(move.Scale, move.Scale, move.Scale);
+  return Transformed(data, transform);
+}
+
 class MessageObserver : public vtkCommand
 {
 public:

@@ -118,7 +118,7 @@ int TestCoconeNoisySurfaceBadInput(int, char*[])
     // A mesh: its cells are ignored, its vertices are the samples.
     vtkSmartPointer<vtkPolyData> mesh = faithful_test::Tetrahedron(true, 1.0);
     const Outcome o = Run(mesh);
-    e.Expect(o.Warnings.find("cells are ignored") != std::string::npos, "mesh input: cells ignored", o);
+    e.Expect(o.Warnings.find("cells that are not vertices") != std::string::npos, "mesh input: cells ignored", o);
   }
   {
     vtkNew<AbortAtHalf> abort;

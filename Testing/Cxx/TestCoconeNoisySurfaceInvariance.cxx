@@ -9,7 +9,6 @@
 #include "FaithfulTestData.h"
 
 #include "vtkCoconeNoisySurface.h"
-#include "vtkTransform.h"
 
 #include <cmath>
 #include <iostream>
@@ -45,19 +44,9 @@ int TestCoconeNoisySurfaceInvariance(int, char*[])
     std::cerr << "FAILED: the reference is not a closed torus\n";
     return 1;
   }
-  struct Move
+  for (const faithful_test::Move& move : faithful_test::InvarianceMoves)
   {
-    const char* Name;
-    double Scale;
-    double Angle;
-  };
-  for (const Move& move : { Move{ "x1e-3", 1e-3, 0.0 }, Move{ "x1e3", 1e3, 0.0 }, Move{ "rotated", 1.0, 37.0 } })
-  {
-    vtkNew<vtkTransform> transform;
-    transform->Translate(17.0 * move.Scale, -3.0 * move.Scale, 5.0 * move.Scale);
-    transform->RotateWXYZ(move.Angle, 1.0, 2.0, 3.0);
-    transform->Scale(move.Scale, move.Scale, move.Scale);
-    const Run run = Reconstruct(faithful_test::Transformed(torus, transform));
+    const Run run = Reconstruct(faithful_test::Moved(torus, move));
     const double count = static_cast<double>(run.Points) / reference.Points;
     if (std::abs(run.FeatureSize / (move.Scale * reference.FeatureSize) - 1.0) > 1e-6 || run.Euler != reference.Euler ||
       run.Closed != 1.0 || std::abs(count - 1.0) > 0.02)

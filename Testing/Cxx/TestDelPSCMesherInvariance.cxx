@@ -41,19 +41,9 @@ int TestDelPSCMesherInvariance(int, char*[])
   int failures = 0;
   vtkSmartPointer<vtkPolyData> fandisk = faithful_test::ReadOffFile("fandisk.off");
   const Run reference = MeshOf(fandisk);
-  struct Move
+  for (const faithful_test::Move& move : faithful_test::InvarianceMoves)
   {
-    const char* Name;
-    double Scale;
-    double Angle;
-  };
-  for (const Move& move : { Move{ "x1e-3", 1e-3, 0.0 }, Move{ "x1e3", 1e3, 0.0 }, Move{ "rotated", 1.0, 37.0 } })
-  {
-    vtkNew<vtkTransform> transform;
-    transform->Translate(17.0 * move.Scale, -3.0 * move.Scale, 5.0 * move.Scale);
-    transform->RotateWXYZ(move.Angle, 1.0, 2.0, 3.0);
-    transform->Scale(move.Scale, move.Scale, move.Scale);
-    const Run run = MeshOf(faithful_test::Transformed(fandisk, transform));
+    const Run run = MeshOf(faithful_test::Moved(fandisk, move));
     const double count = static_cast<double>(run.Points) / reference.Points;
     if (std::abs(run.Lambda / (move.Scale * reference.Lambda) - 1.0) > 1e-6 || run.Euler != reference.Euler ||
       run.Closed != 1.0 || run.Violations != 0.0 || std::abs(count - 1.0) > 0.05)
