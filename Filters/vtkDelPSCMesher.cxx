@@ -22,16 +22,7 @@
 
 vtkStandardNewMacro(vtkDelPSCMesher);
 
-namespace
-{
-vtkNew<vtkIntArray> MakeIntArray(const char* name, vtkIdType count)
-{
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(count);
-  return array;
-}
-} // namespace
+using faithful::vtk::NamedArray;
 
 vtkDelPSCMesher::vtkDelPSCMesher()
 {
@@ -112,12 +103,9 @@ int vtkDelPSCMesher::RequestData(
   faithful::vtk::FromTriangleMesh(result.Mesh, output);
   const auto points = static_cast<vtkIdType>(result.Mesh.Points.size());
   const auto cells = static_cast<vtkIdType>(result.Mesh.Triangles.size());
-  vtkNew<vtkDoubleArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(points);
-  auto dimension = MakeIntArray("FaceDimension", points);
-  auto face = MakeIntArray("FaceId", points);
+  auto normals = NamedArray<vtkDoubleArray>("Normals", 3, points);
+  auto dimension = NamedArray<vtkIntArray>("FaceDimension", 1, points);
+  auto face = NamedArray<vtkIntArray>("FaceId", 1, points);
   for (vtkIdType i = 0; i < points; ++i)
   {
     normals->SetTuple(i, result.Normals[i].data());
@@ -127,7 +115,7 @@ int vtkDelPSCMesher::RequestData(
   output->GetPointData()->SetNormals(normals);
   output->GetPointData()->AddArray(dimension);
   output->GetPointData()->AddArray(face);
-  auto patch = MakeIntArray("PatchId", cells);
+  auto patch = NamedArray<vtkIntArray>("PatchId", 1, cells);
   for (vtkIdType t = 0; t < cells; ++t)
   {
     patch->SetValue(t, static_cast<int>(result.PatchId[t]));
@@ -152,11 +140,9 @@ int vtkDelPSCMesher::RequestData(
   centers->SetDataTypeToDouble();
   const auto balls = static_cast<vtkIdType>(result.BallCenters.size());
   centers->SetNumberOfPoints(balls);
-  vtkNew<vtkDoubleArray> radius;
-  radius->SetName("Radius");
-  radius->SetNumberOfTuples(balls);
-  auto ballDimension = MakeIntArray("FaceDimension", balls);
-  auto ballFace = MakeIntArray("FaceId", balls);
+  auto radius = NamedArray<vtkDoubleArray>("Radius", 1, balls);
+  auto ballDimension = NamedArray<vtkIntArray>("FaceDimension", 1, balls);
+  auto ballFace = NamedArray<vtkIntArray>("FaceId", 1, balls);
   vtkNew<vtkCellArray> vertices;
   for (vtkIdType b = 0; b < balls; ++b)
   {
@@ -174,7 +160,7 @@ int vtkDelPSCMesher::RequestData(
 
   curvesOutput->SetPoints(centers);
   vtkNew<vtkCellArray> lines;
-  auto curveId = MakeIntArray("CurveId", static_cast<vtkIdType>(result.Curves.size()));
+  auto curveId = NamedArray<vtkIntArray>("CurveId", 1, static_cast<vtkIdType>(result.Curves.size()));
   for (std::size_t c = 0; c < result.Curves.size(); ++c)
   {
     std::vector<vtkIdType> ids(result.Curves[c].begin(), result.Curves[c].end());

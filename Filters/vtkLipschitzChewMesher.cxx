@@ -82,7 +82,6 @@ int vtkLipschitzChewMesher::RequestData(
   };
 
   faithful::ChewResult result;
-  bool failed = false;
   if (!faithful::vtk::RunCore(this, [&] {
     if (this->ImplicitFunction)
     {
@@ -96,10 +95,8 @@ int vtkLipschitzChewMesher::RequestData(
       bounds.High = faithful::Vec3(this->Bounds[1], this->Bounds[3], this->Bounds[5]);
       if (bounds.IsEmpty() || !(bounds.Diagonal() > 0.0) || !std::isfinite(bounds.Diagonal()))
       {
-        vtkErrorMacro("SetBounds(xmin, xmax, ymin, ymax, zmin, zmax) must give the finite, "
-                      "non-empty region that holds the implicit surface.");
-        failed = true;
-        return;
+        throw faithful::InputError{ "SetBounds(xmin, xmax, ymin, ymax, zmin, zmax) must give the finite, "
+                                    "non-empty region that holds the implicit surface." };
       }
       vtkImplicitFunction* function = this->ImplicitFunction;
       result = faithful::MeshImplicitSurface(
@@ -115,10 +112,8 @@ int vtkLipschitzChewMesher::RequestData(
     {
       if (!input || input->GetNumberOfPoints() == 0)
       {
-        vtkErrorMacro("Nothing to mesh: give a closed triangle mesh on input port 0 or an "
-                      "implicit function with SetImplicitFunction and SetBounds.");
-        failed = true;
-        return;
+        throw faithful::InputError{ "Nothing to mesh: give a closed triangle mesh on input port 0 or an "
+                                    "implicit function with SetImplicitFunction and SetBounds." };
       }
       if (input->GetNumberOfVerts() + input->GetNumberOfLines() > 0)
       {
@@ -128,46 +123,29 @@ int vtkLipschitzChewMesher::RequestData(
       const std::string problem = faithful::vtk::ToTriangleMesh(input, mesh);
       if (!problem.empty())
       {
-        vtkErrorMacro("Nothing to mesh: " << problem << ".");
-        failed = true;
-        return;
+        throw faithful::InputError{ "Nothing to mesh: " + problem + "." };
       }
       result = faithful::MeshTriangleSurface(mesh, parameters, progress);
     }
-      }) ||
-    failed)
+      }))
   {
     return 1;
   }
   faithful::vtk::ReportWarnings(this, result.Warnings);
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(result.Mesh.Points.size()));
-  vtkNew<vtkDoubleArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(points->GetNumberOfPoints());
+  faithful::vtk::FromTriangleMesh(result.Mesh, output);
+  auto normals = faithful::vtk::NamedArray<vtkDoubleArray>(
+    "Normals", 3, static_cast<vtkIdType>(result.Mesh.Points.size()));
   for (std::size_t i = 0; i < result.Mesh.Points.size(); ++i)
   {
-    points->SetPoint(static_cast<vtkIdType>(i), result.Mesh.Points[i].data());
     normals->SetTuple(static_cast<vtkIdType>(i), result.Normals[i].data());
   }
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(static_cast<vtkIdType>(result.Mesh.Triangles.size()),
-    3 * static_cast<vtkIdType>(result.Mesh.Triangles.size()));
-  vtkNew<vtkDoubleArray> ballRadius;
-  ballRadius->SetName("SurfaceBallRadius");
-  ballRadius->SetNumberOfTuples(static_cast<vtkIdType>(result.Mesh.Triangles.size()));
+  auto ballRadius = faithful::vtk::NamedArray<vtkDoubleArray>(
+    "SurfaceBallRadius", 1, static_cast<vtkIdType>(result.Mesh.Triangles.size()));
   for (std::size_t t = 0; t < result.Mesh.Triangles.size(); ++t)
   {
-    const vtkIdType ids[3] = { result.Mesh.Triangles[t][0], result.Mesh.Triangles[t][1],
-      result.Mesh.Triangles[t][2] };
-    polys->InsertNextCell(3, ids);
     ballRadius->SetValue(static_cast<vtkIdType>(t), result.BallRadius[t]);
   }
-  output->SetPoints(points);
-  output->SetPolys(polys);
   output->GetPointData()->SetNormals(normals);
   output->GetCellData()->AddArray(ballRadius);
 

@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <map>
 
 using namespace faithful;
 
@@ -210,19 +212,34 @@ TEST(Cocone, NoiseFreeDenseSphereGivesAClosedManifoldWithFEquals2VMinus4)
   EXPECT_EQ(CountSelfIntersections({ sample.Clean, surface }), 0u);
 }
 
-TEST(Cocone, MarkingAnglesNestTheCandidateSets)
+TEST(Cocone, RestrictedTrianglesAreMarkedAtAngleZero)
 {
+  // Noise-free dense torus, exact normals: the dual Voronoi edge of a restricted triangle
+  // crosses the surface, so its ends lie on both sides of every vertex's tangent plane and
+  // the range of angles contains pi/2 — marking angle 0. Widening theta only adds
+  // candidates; the extracted manifold is made of such triangles.
   const test::SurfaceSample sample = test::SampleSurface(test::Torus(), 3000, 0.0, 4);
   const CoconeCandidateSet candidates = CoconeCandidates(sample.Clean, sample.Normals, 0.6);
-  const std::size_t narrow = candidates.At(0.2).size();
-  const std::size_t thesis = candidates.At(0.39269908169872414).size();
-  EXPECT_LT(narrow, thesis);
-  EXPECT_LE(thesis, candidates.Triangles.size());
-  for (const double angle : candidates.MarkingAngle)
+  const double thesis = 0.39269908169872414;
+  EXPECT_LT(candidates.At(0.2).size(), candidates.At(thesis).size());
+  std::map<Triangle, double> marking;
+  for (std::size_t t = 0; t < candidates.Triangles.size(); ++t)
   {
-    EXPECT_GE(angle, 0.0);
-    EXPECT_LE(angle, 0.6);
+    Triangle key = candidates.Triangles[t];
+    std::sort(key.begin(), key.end());
+    marking[key] = candidates.MarkingAngle[t];
   }
+  const std::vector<Triangle> surface = ExtractManifold(sample.Clean, candidates.At(thesis), CoconeParameters{});
+  ASSERT_TRUE(AnalyzeTopology(surface).IsClosedManifold());
+  std::size_t zero = 0;
+  for (Triangle t : surface)
+  {
+    std::sort(t.begin(), t.end());
+    zero += marking.at(t) == 0.0 ? 1 : 0;
+  }
+  // Measured: 5786 of 6000 (the others are marked at small angles by Voronoi vertices
+  // near the surface).
+  EXPECT_GE(zero, surface.size() * 95 / 100);
 }
 
 TEST(Cocone, SharpEdgeDeletionRemovesAnOpenFlap)

@@ -3,6 +3,7 @@
 // (Testing/Support) as vtkPolyData, and the checks every test applies to its output.
 #pragma once
 
+#include "FaithfulTestData.h"
 #include "NoisySurfaceSamples.h"
 
 #include "vtkCellArray.h"
@@ -41,11 +42,5 @@ inline vtkSmartPointer<vtkPolyData> NoisyTorus(std::size_t n, double relative, u
 {
   const faithful::test::ImplicitShape torus = faithful::test::Torus();
   return PointCloud(faithful::test::SampleSurface(torus, n, relative * 4.04, seed).Noisy);
-}
-
-inline double FieldValue(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array ? array->GetTuple1(0) : -1e300;
 }
 } // namespace faithful_test

@@ -4,7 +4,11 @@
 // filter reports.
 #pragma once
 
+#include "Common/TriangleMesh.h"
+
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -13,6 +17,7 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -81,6 +86,36 @@ inline vtkSmartPointer<vtkPolyData> ReadOffFile(const std::string& name)
   data->SetPoints(points);
   data->SetPolys(polys);
   return data;
+}
+
+/// A one-value field-data array of data (NaN when there is none).
+inline double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetTuple1(0) : std::nan("");
+}
+
+/// The points and triangles of data (other polygons are skipped), for the core's checks.
+inline faithful::TriangleMesh TriangleMeshOf(vtkPolyData* data)
+{
+  faithful::TriangleMesh mesh;
+  mesh.Points.resize(data->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    data->GetPoint(i, mesh.Points[i].data());
+  }
+  const vtkIdType* ids = nullptr;
+  vtkIdType n = 0;
+  vtkCellArray* polys = data->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+  {
+    if (n == 3)
+    {
+      mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[1]),
+        static_cast<std::uint32_t>(ids[2]) });
+    }
+  }
+  return mesh;
 }
 
 /// Records error and warning events of the objects it observes.

@@ -4,6 +4,8 @@
 // expected Euler characteristic, consistently oriented outward.
 #pragma once
 
+#include "FaithfulTestData.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -16,12 +18,6 @@
 
 namespace faithful_test
 {
-inline double FieldValue(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array ? array->GetTuple1(0) : std::nan("");
-}
-
 /// Failures found (each printed): 0 when the mesh is a good Chew output.
 inline int CheckChewOutput(vtkPolyData* mesh, long expectedEuler, const std::string& what)
 {

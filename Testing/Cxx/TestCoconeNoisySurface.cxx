@@ -27,35 +27,11 @@ void Check(bool condition, const std::string& what)
   }
 }
 
-faithful::TriangleMesh MeshOf(vtkPolyData* data)
-{
-  faithful::TriangleMesh mesh;
-  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-  {
-    faithful::Vec3 p;
-    data->GetPoint(i, p.data());
-    mesh.Points.push_back(p);
-  }
-  vtkCellArray* polys = data->GetPolys();
-  polys->InitTraversal();
-  vtkIdType count = 0;
-  const vtkIdType* ids = nullptr;
-  while (polys->GetNextCell(count, ids))
-  {
-    if (count == 3)
-    {
-      mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[1]),
-        static_cast<std::uint32_t>(ids[2]) });
-    }
-  }
-  return mesh;
-}
-
 /// Closed manifold with the given Euler characteristic, no self-intersection, point
 /// normals of unit length agreeing with the triangle orientation.
 void CheckSurface(vtkPolyData* surface, long euler, const std::string& name)
 {
-  const faithful::TriangleMesh mesh = MeshOf(surface);
+  const faithful::TriangleMesh mesh = faithful_test::TriangleMeshOf(surface);
   const faithful::MeshTopology topology = faithful::AnalyzeTopology(mesh.Triangles);
   Check(topology.IsClosedManifold(), name + ": closed 2-manifold");
   Check(topology.EulerCharacteristic == euler, name + ": Euler characteristic " + std::to_string(topology.EulerCharacteristic));

@@ -24,30 +24,7 @@
 
 namespace
 {
-double FieldValue(vtkPolyData* data, const char* name)
-{
-  vtkDataArray* array = data->GetFieldData()->GetArray(name);
-  return array ? array->GetTuple1(0) : std::nan("");
-}
-
-faithful::TriangleMesh ToMesh(vtkPolyData* data)
-{
-  faithful::TriangleMesh mesh;
-  mesh.Points.resize(data->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
-  {
-    data->GetPoint(i, mesh.Points[i].data());
-  }
-  const vtkIdType* ids = nullptr;
-  vtkIdType n = 0;
-  vtkCellArray* polys = data->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
-  {
-    mesh.Triangles.push_back({ static_cast<std::uint32_t>(ids[0]), static_cast<std::uint32_t>(ids[1]),
-      static_cast<std::uint32_t>(ids[2]) });
-  }
-  return mesh;
-}
+using faithful_test::FieldValue;
 
 /// Failures found (each printed).
 int CheckDelPSCOutput(vtkDelPSCMesher* mesher, long euler, bool closed, const std::string& what)
@@ -65,7 +42,7 @@ int CheckDelPSCOutput(vtkDelPSCMesher* mesher, long euler, bool closed, const st
     fail("no triangles");
     return failures;
   }
-  const faithful::TriangleMesh m = ToMesh(mesh);
+  const faithful::TriangleMesh m = faithful_test::TriangleMeshOf(mesh);
   const faithful::MeshTopology t = faithful::AnalyzeTopology(m.Triangles);
   if (t.EulerCharacteristic != euler || FieldValue(mesh, "EulerCharacteristic") != euler)
   {

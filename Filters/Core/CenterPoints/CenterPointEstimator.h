@@ -19,6 +19,9 @@
 
 namespace faithful
 {
+template <int D>
+class KdTree;
+
 struct CenterPointParameters
 {
   /// The length unit of the theory (minimum local feature size), in input units. > 0.
@@ -89,7 +92,8 @@ public:
     const ProgressCallback& progress = nullptr, double progressBegin = 0.0,
     double progressEnd = 1.0) const;
 
-  std::size_t InitialCount() const;
+  /// The k-d tree over the samples (not for an estimator of no samples).
+  const KdTree<D>& SampleTree() const;
 
 private:
   struct Structures;

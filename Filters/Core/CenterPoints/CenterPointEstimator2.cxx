@@ -28,7 +28,7 @@ double InitialRadius<2>(double nearestRadius, const CenterPointParameters&)
 template <>
 struct NeighbourhoodIndex<2> : HullTree2
 {
-  NeighbourhoodIndex(const PointList<2>& samples, const CenterPointParameters&)
+  NeighbourhoodIndex(const PointList<2>& samples, const KdTree<2>&, const CenterPointParameters&)
     : HullTree2(samples)
   {
   }

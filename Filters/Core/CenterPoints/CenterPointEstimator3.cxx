@@ -16,6 +16,7 @@
 //    the other side of a thin part (an ear of the bunny) the samples beyond the gap
 //    belong to another sheet.
 #include "CenterPoints/EstimatorDriver.h"
+#include "Common/PlaneFit.h"
 
 #include <Eigen/Eigenvalues>
 
@@ -37,9 +38,9 @@ double InitialRadius<3>(double nearestRadius, const CenterPointParameters& param
 template <>
 struct NeighbourhoodIndex<3>
 {
-  NeighbourhoodIndex(const PointList<3>& samples, const CenterPointParameters& parameters)
+  NeighbourhoodIndex(const PointList<3>& samples, const KdTree<3>& tree, const CenterPointParameters& parameters)
     : Samples(samples)
-    , Tree(samples)
+    , Tree(tree)
     , Trim(std::clamp(parameters.TrimmingFraction, 0.0, 0.5))
   {
   }
@@ -56,7 +57,7 @@ struct NeighbourhoodIndex<3>
     }
   }
   const PointList<3>& Samples;
-  KdTree<3> Tree;
+  const KdTree<3>& Tree; ///< the driver's, over the same samples
   double Trim;
 };
 
@@ -215,26 +216,15 @@ Slab<3> DiskSlab<3>(const NeighbourhoodIndex<3>& index, const Vec3& center, doub
   {
     return slab;
   }
-  Vec3 mean = Vec3::Zero();
-  for (const Vec3& q : offsets)
-  {
-    mean += q;
-  }
-  mean /= static_cast<double>(offsets.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Vec3& q : offsets)
-  {
-    covariance += (q - mean) * (q - mean).transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  const Eigen::Vector3d spread = solver.eigenvalues();
+  const PrincipalAxes axes = ComputePrincipalAxes(offsets);
+  const Eigen::Vector3d& spread = axes.Spread;
   if (!(spread[2] > 0.0))
   {
     return slab; // every sample coincides
   }
   // The normal's sign from the data too: towards the centroid of the ball.
-  Vec3 n = solver.eigenvectors().col(0);
-  n = n.dot(mean) < 0.0 ? Vec3(-n) : n;
+  Vec3 n = axes.Axes.col(0);
+  n = n.dot(axes.Centroid) < 0.0 ? Vec3(-n) : n;
   const auto frame = TangentFrame(n, offsets);
   auto direction = [&](const Vec2& tilt) { return Vec3((n + tilt.x() * frame[0] + tilt.y() * frame[1]).normalized()); };
   auto width = [&](const Vec2& tilt) {

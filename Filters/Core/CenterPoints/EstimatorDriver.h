@@ -16,6 +16,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numeric>
 
 namespace faithful
 {
@@ -177,7 +178,7 @@ struct CenterPointEstimator<D>::Structures
     : Samples(samples)
     , Parameters(parameters)
     , Tree(samples)
-    , Index(samples, parameters)
+    , Index(samples, Tree, parameters)
     , InitialCount(std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega)))
     // About 16 sparse neighbours per guess.
     , Sparse(samples, InitialCount / 16)
@@ -201,9 +202,9 @@ template <int D>
 CenterPointEstimator<D>::~CenterPointEstimator() = default;
 
 template <int D>
-std::size_t CenterPointEstimator<D>::InitialCount() const
+const KdTree<D>& CenterPointEstimator<D>::SampleTree() const
 {
-  return this->Data ? this->Data->InitialCount : 0;
+  return this->Data->Tree;
 }
 
 template <int D>
@@ -236,17 +237,13 @@ std::vector<CenterPoint<D>> CenterPointEstimator<D>::Estimate(const std::vector<
   return result;
 }
 
-
 template <int D>
 std::vector<CenterPoint<D>> EstimateCenterPoints(const PointList<D>& samples,
   const CenterPointParameters& parameters, const ProgressCallback& progress, double progressBegin,
   double progressEnd)
 {
   std::vector<std::uint32_t> all(samples.size());
-  for (std::size_t i = 0; i < all.size(); ++i)
-  {
-    all[i] = static_cast<std::uint32_t>(i);
-  }
+  std::iota(all.begin(), all.end(), 0u);
   return CenterPointEstimator<D>(samples, parameters).Estimate(all, progress, progressBegin, progressEnd);
 }
 } // namespace faithful

@@ -23,6 +23,24 @@ using Vec3 = Vec<3>;
 template <int D>
 using PointList = std::vector<Vec<D>>;
 
+/// At most `limit` of the points, every k-th (the smallest such stride k): the points
+/// themselves when there are no more than `limit` (then `storage` is not used).
+template <int D>
+const PointList<D>& EveryKth(const PointList<D>& points, std::size_t limit, PointList<D>& storage)
+{
+  if (points.size() <= limit || limit == 0)
+  {
+    return points;
+  }
+  const std::size_t stride = (points.size() + limit - 1) / limit;
+  storage.clear();
+  for (std::size_t i = 0; i < points.size(); i += stride)
+  {
+    storage.push_back(points[i]);
+  }
+  return storage;
+}
+
 /// The cell of a regular grid of the given spacing that holds p, and a hash for it.
 using GridCell = std::array<long long, 3>;
 inline GridCell CellOf(const Vec3& p, double spacing)

@@ -8,6 +8,30 @@
 
 namespace faithful
 {
+PrincipalAxes ComputePrincipalAxes(const PointList<3>& points, double scale)
+{
+  PrincipalAxes axes;
+  if (points.empty())
+  {
+    return axes;
+  }
+  for (const Vec3& p : points)
+  {
+    axes.Centroid += p;
+  }
+  axes.Centroid /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points)
+  {
+    const Vec3 d = (p - axes.Centroid) / scale;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  axes.Spread = solver.eigenvalues();
+  axes.Axes = solver.eigenvectors();
+  return axes;
+}
+
 PlaneFrame FitPlane(const PointList<3>& points)
 {
   PlaneFrame frame;
@@ -17,30 +41,22 @@ PlaneFrame FitPlane(const PointList<3>& points)
   }
   Vec3 low = points.front();
   Vec3 high = points.front();
-  Vec3 sum = Vec3::Zero();
   for (const Vec3& p : points)
   {
     low = low.cwiseMin(p);
     high = high.cwiseMax(p);
-    sum += p;
   }
   frame.Diagonal = (high - low).norm();
-  frame.Origin = sum / static_cast<double>(points.size());
+  // Covariance in units of the diagonal, for conditioning at any magnitude.
+  const PrincipalAxes axes = ComputePrincipalAxes(points, frame.Diagonal > 0.0 ? frame.Diagonal : 1.0);
+  frame.Origin = axes.Centroid;
   if (frame.Diagonal == 0.0)
   {
     return frame;
   }
-  // Covariance in units of the diagonal, for conditioning at any magnitude.
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : points)
-  {
-    const Vec3 d = (p - frame.Origin) / frame.Diagonal;
-    covariance += d * d.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  const Eigen::Vector3d values = solver.eigenvalues().cwiseMax(0.0); // ascending
+  const Eigen::Vector3d values = axes.Spread.cwiseMax(0.0); // ascending
   frame.Flatness = values(2) > 0.0 ? std::sqrt(values(1) / values(2)) : 0.0;
-  Vec3 normal = solver.eigenvectors().col(0);
+  Vec3 normal = axes.Axes.col(0);
   // A plane z = const keeps the input's axes.
   if (std::abs(normal.z()) > 1.0 - 1e-12)
   {
@@ -50,7 +66,7 @@ PlaneFrame FitPlane(const PointList<3>& points)
   }
   else
   {
-    frame.U = solver.eigenvectors().col(2);
+    frame.U = axes.Axes.col(2);
     frame.V = normal.cross(frame.U);
   }
   frame.Normal = normal;

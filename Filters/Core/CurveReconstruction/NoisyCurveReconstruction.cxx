@@ -203,16 +203,8 @@ double EstimateCurveFeatureSize(const PointList<2>& allSamples,
   double progressBegin, double progressEnd)
 {
   PointList<2> subsample;
-  const std::size_t limit = std::max<std::size_t>(1000, parameters.FeatureSizeSampleLimit);
-  if (allSamples.size() > limit)
-  {
-    const std::size_t stride = (allSamples.size() + limit - 1) / limit;
-    for (std::size_t i = 0; i < allSamples.size(); i += stride)
-    {
-      subsample.push_back(allSamples[i]);
-    }
-  }
-  const PointList<2>& samples = subsample.empty() ? allSamples : subsample;
+  const PointList<2>& samples =
+    EveryKth(allSamples, std::max<std::size_t>(1000, parameters.FeatureSizeSampleLimit), subsample);
   // The pilot unit: a tenth of the bounding-box diagonal, a scale every curve of the
   // input reaches but no thesis quantity depends on.
   Vec2 low = samples.front();

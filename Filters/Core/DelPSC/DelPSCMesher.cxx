@@ -977,8 +977,8 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
     }
   }
   const std::size_t welded = input.Points.size() - mesh.Points.size();
-  // Triangles with a repeated vertex are no triangles; zero-area ones with three distinct
-  // vertices stay (the oracle skips them, the complex keeps its edges).
+  // Triangles with a repeated vertex are no triangles; zero-area ones are skipped too
+  // (below).
   if (!patchIds.empty() && patchIds.size() != input.Triangles.size())
   {
     throw InputError{ "the patch ids must give one value per triangle" };

@@ -41,6 +41,25 @@ Delaunay Triangulate(const PointList<3>& points)
   return Delaunay(input.begin(), input.end());
 }
 
+/// The normal of the hull facet of an infinite cell, pointing out of the hull: the
+/// direction of the unbounded Voronoi edge dual to that facet (not normalised).
+Vec3 OutwardHullNormal(const Delaunay& dt, Delaunay::Cell_handle infinite)
+{
+  const int at = infinite->index(dt.infinite_vertex());
+  std::array<Vec3, 3> f;
+  for (int j = 0, m = 0; j < 4; ++j)
+  {
+    if (j != at)
+    {
+      f[m++] = ToVec(infinite->vertex(j)->point());
+    }
+  }
+  const Vec3 outward = (f[1] - f[0]).cross(f[2] - f[0]);
+  const auto inner = infinite->neighbor(at);
+  const Vec3 far = ToVec(inner->vertex(inner->index(infinite))->point());
+  return outward.dot(far - f[0]) > 0.0 ? Vec3(-outward) : outward;
+}
+
 /// One end of a Voronoi edge: a Voronoi vertex, or the direction of an unbounded edge.
 struct VoronoiEnd
 {
@@ -103,7 +122,7 @@ CoconeCandidateSet CoconeCandidates(const PointList<3>& points, const PointList<
   std::size_t facets = 0;
   for (auto f = dt.finite_facets_begin(); f != dt.finite_facets_end(); ++f)
   {
-    if (++facets % 65536 == 0 && progress && !progress(0.5 + 0.5 * facets / (4.0 * dt.number_of_finite_cells() / 2.0 + 1.0)))
+    if (++facets % 65536 == 0 && progress && !progress(0.5 + 0.5 * facets / (2.0 * dt.number_of_finite_cells() + 1.0)))
     {
       throw Aborted{};
     }
@@ -127,16 +146,8 @@ CoconeCandidateSet CoconeCandidates(const PointList<3>& points, const PointList<
         ends[e].Point = voronoi[cells[e]->info()];
         continue;
       }
-      // Unbounded Voronoi edge: from the finite cell's circumcentre outwards, along the
-      // facet normal that points away from the finite cell.
-      const auto finite = cells[1 - e];
-      const int opposite = finite == cell ? i : other->index(cell);
-      Vec3 normal = (corners[1] - corners[0]).cross(corners[2] - corners[0]);
-      if (normal.dot(ToVec(finite->vertex(opposite)->point()) - corners[0]) > 0.0)
-      {
-        normal = -normal;
-      }
-      ends[e].Point = normal;
+      // Unbounded Voronoi edge: from the finite cell's circumcentre out of the hull.
+      ends[e].Point = OutwardHullNormal(dt, cells[e]);
       ends[e].AtInfinity = true;
     }
     double marking = 0.0;
@@ -187,7 +198,9 @@ std::vector<double> PoleDistances(const PointList<3>& points, const PointList<3>
   for (auto c = dt.all_cells_begin(); c != dt.all_cells_end(); ++c)
   {
     const bool infinite = dt.is_infinite(c);
+    // The cell of a hull vertex is unbounded on the outer side of the hull facet.
     const Vec3 center = infinite ? Vec3::Zero() : ToVec(dt.dual(c));
+    const Vec3 outward = infinite ? OutwardHullNormal(dt, c) : Vec3::Zero();
     for (int k = 0; k < 4; ++k)
     {
       const auto v = c->vertex(k);
@@ -198,23 +211,6 @@ std::vector<double> PoleDistances(const PointList<3>& points, const PointList<3>
       const std::uint32_t id = v->info();
       if (infinite)
       {
-        // The cell of a hull vertex is unbounded on the outer side of the hull facet.
-        const int at = c->index(dt.infinite_vertex());
-        std::array<Vec3, 3> f;
-        for (int j = 0, m = 0; j < 4; ++j)
-        {
-          if (j != at)
-          {
-            f[m++] = ToVec(c->vertex(j)->point());
-          }
-        }
-        Vec3 outward = (f[1] - f[0]).cross(f[2] - f[0]);
-        const auto inner = c->neighbor(at);
-        const Vec3 far = ToVec(inner->vertex(inner->index(c))->point());
-        if (outward.dot(far - f[0]) > 0.0)
-        {
-          outward = -outward;
-        }
         poles[id][outward.dot(normals[id]) >= 0.0 ? 0 : 1] = infinity;
         continue;
       }
@@ -322,7 +318,7 @@ std::vector<Triangle> ExtractManifold(const PointList<3>& points, std::vector<Tr
   const double twoPi = 2.0 * 3.14159265358979323846;
   const EdgeIndex edges(triangles);
   std::vector<char> alive(triangles.size(), 1);
-  thread_local std::vector<double> angles;
+  std::vector<double> angles;
 
   auto edgeIsSharp = [&](std::uint32_t a, std::uint32_t b) {
     const auto [first, last] = edges.Incident(a, b);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 
 namespace faithful
@@ -45,10 +46,7 @@ struct Pruned
 std::vector<std::uint32_t> ScanOrder(std::size_t n)
 {
   std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    order[i] = static_cast<std::uint32_t>(i);
-  }
+  std::iota(order.begin(), order.end(), 0u);
   std::mt19937_64 random(0x5eed);
   for (std::size_t i = n; i > 1; --i)
   {
@@ -82,7 +80,7 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
   // onto the surface; a cylinder over 2.5 times the median height holds samples off the
   // surface. A rejected centre is neither selected nor allowed to delete others.
   const bool rejectOutliers = parameters.Estimation.TrimmingFraction > 0.0;
-  const KdTree<3> tree(samples);
+  const KdTree<3>& tree = estimator.SampleTree();
   double outlierRadius = std::numeric_limits<double>::infinity();
   double outlierCount = 0.0;
   double outlierHeight = std::numeric_limits<double>::infinity();
@@ -209,29 +207,15 @@ Pruned EstimateAndPrune(const PointList<3>& samples, const SurfaceReconstruction
   }
   return result;
 }
-
-PointList<3> Subsample(const PointList<3>& samples, std::size_t limit)
-{
-  if (samples.size() <= limit)
-  {
-    return samples;
-  }
-  PointList<3> subset;
-  const std::size_t stride = (samples.size() + limit - 1) / limit;
-  for (std::size_t i = 0; i < samples.size(); i += stride)
-  {
-    subset.push_back(samples[i]);
-  }
-  return subset;
-}
 } // namespace
 
 double EstimateSurfaceFeatureSize(const PointList<3>& allSamples,
   const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress,
   double progressBegin, double progressEnd)
 {
-  const PointList<3> samples =
-    Subsample(allSamples, std::max<std::size_t>(1000, parameters.FeatureSizeSampleLimit));
+  PointList<3> subsample;
+  const PointList<3>& samples =
+    EveryKth(allSamples, std::max<std::size_t>(1000, parameters.FeatureSizeSampleLimit), subsample);
   Vec3 centroid = Vec3::Zero();
   for (const Vec3& p : samples)
   {
