@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "LipschitzMesher/LipschitzRadius.h"
 
-#include "Common/KdTree.h"
 #include "Common/Parallel.h"
 
 #include <algorithm>
 #include <atomic>
-#include <memory>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <vector>
 
 namespace faithful
 {
@@ -46,153 +47,156 @@ double MinimumLipschitzConstant(double deviation)
 
 namespace
 {
-/// The sample split by normal direction (a cube map of 6 x 4 x 4 cells), each part with its
-/// k-d tree and the cone that holds its normals. A query for "the nearest sample whose
-/// normal deviates by more than θ" then skips every part whose cone lies within θ of the
-/// query normal: for large θ (facing sheets) only the few parts around -n are searched,
-/// instead of every sample within the current radius. For small θ nearly every part
-/// deviates, and one search in the whole sample is cheaper (the radius is small then).
-class NormalBuckets
+/// A k-d tree over the samples whose nodes also keep the cone that holds their normals
+/// (mean axis, largest angle to it). "The nearest sample whose normal deviates from n by
+/// more than θ" then skips, besides the nodes farther than the best so far, every node whose
+/// whole cone lies within θ of n: on a smooth part that is every node near the query, so a
+/// search touches the few leaves where the normals turn, not every sample within the radius.
+class NormalConeTree
 {
 public:
-  explicit NormalBuckets(const SurfaceSample& sample)
-    : Sample(sample)
+  explicit NormalConeTree(const SurfaceSample& sample)
+    : Points(sample.Points)
+    , Normals(sample.Normals)
   {
-    std::vector<std::vector<std::uint32_t>> members(NumberOfDirectionCells);
     for (std::uint32_t i = 0; i < sample.Points.size(); ++i)
     {
       if (sample.Normals[i].squaredNorm() > 0.0)
       {
-        members[DirectionCell(sample.Normals[i])].push_back(i);
+        this->Order.push_back(i);
       }
     }
-    this->Parts.reserve(members.size());
-    for (auto& ids : members)
+    if (!this->Order.empty())
     {
-      if (ids.empty())
-      {
-        continue;
-      }
-      Part& part = this->Parts.emplace_back();
-      part.Ids = std::move(ids);
-      Vec3 sum = Vec3::Zero();
-      for (std::uint32_t i : part.Ids)
-      {
-        part.Points.push_back(sample.Points[i]);
-        part.Normals.push_back(sample.Normals[i]);
-        sum += sample.Normals[i];
-      }
-      part.Axis = sum.norm() > 0.0 ? Vec3(sum.normalized()) : sample.Normals[part.Ids.front()];
-      for (std::uint32_t i : part.Ids)
-      {
-        part.Spread = std::max(part.Spread, std::acos(std::clamp(part.Axis.dot(sample.Normals[i]), -1.0, 1.0)));
-      }
-    }
-  }
-
-  /// The k-d trees that queries with this θ use, built once on first need.
-  void Prepare(double theta)
-  {
-    if (theta < RightAngle)
-    {
-      if (!this->All)
-      {
-        this->All = std::make_unique<KdTree<3>>(this->Sample.Points);
-      }
-      return;
-    }
-    for (Part& part : this->Parts)
-    {
-      if (!part.Tree)
-      {
-        part.Tree = std::make_unique<KdTree<3>>(part.Points);
-      }
+      this->Nodes.reserve(2 * this->Order.size() / LeafSize + 1);
+      this->Build(0, static_cast<std::uint32_t>(this->Order.size()));
     }
   }
 
   /// Lowers best to the distance from sample i to the nearest sample whose normal deviates
-  /// from its own by more than theta, if that is nearer.
-  /// cos(θ - spread) per part: a part whose axis is nearer than that to the query normal
-  /// has every normal within θ (no acos per query).
-  std::vector<double> SkipThresholds(double theta) const
+  /// from its own by more than theta (cosTheta, sinTheta its cosine and sine), if nearer.
+  void Query(std::uint32_t i, double cosTheta, double sinTheta, double& best) const
   {
-    std::vector<double> thresholds;
-    for (const Part& part : this->Parts)
-    {
-      thresholds.push_back(theta >= part.Spread ? std::cos(theta - part.Spread) : 2.0);
-    }
-    return thresholds;
-  }
-
-  void Query(std::uint32_t i, double theta, double cosTheta, const std::vector<double>& skip,
-    double& best) const
-  {
-    const Vec3& p = this->Sample.Points[i];
-    const Vec3& normal = this->Sample.Normals[i];
-    if (normal.squaredNorm() == 0.0)
+    const Vec3& normal = this->Normals[i];
+    if (normal.squaredNorm() == 0.0 || this->Nodes.empty())
     {
       return;
     }
-    if (theta < RightAngle)
+    const Vec3& p = this->Points[i];
+    double squared = best * best;
+    thread_local std::vector<std::uint32_t> stack;
+    stack.assign(1, 0u);
+    while (!stack.empty())
     {
-      NearestDeviating results{ this->Sample.Normals, normal, cosTheta, best * best };
-      this->All->Search(p, results);
-      best = std::sqrt(results.Squared);
-      return;
-    }
-    for (std::size_t k = 0; k < this->Parts.size(); ++k)
-    {
-      const Part& part = this->Parts[k];
-      if (normal.dot(part.Axis) >= skip[k])
+      const Node& node = this->Nodes[stack.back()];
+      stack.pop_back();
+      if (SquaredDistance(node, p) >= squared || Within(node, normal, cosTheta, sinTheta))
       {
-        continue; // every normal of this part is within theta
+        continue;
       }
-      NearestDeviating results{ part.Normals, normal, cosTheta, best * best };
-      part.Tree->Search(p, results);
-      best = std::sqrt(results.Squared);
+      if (node.Left < 0)
+      {
+        for (std::uint32_t k = node.Begin; k < node.End; ++k)
+        {
+          const std::uint32_t j = this->Order[k];
+          const double d = (this->Points[j] - p).squaredNorm();
+          if (d < squared && normal.dot(this->Normals[j]) < cosTheta)
+          {
+            squared = d;
+          }
+        }
+        continue;
+      }
+      // Nearer child last: searched first.
+      const bool leftNearer = SquaredDistance(this->Nodes[node.Left], p) <= SquaredDistance(this->Nodes[node.Right], p);
+      stack.push_back(static_cast<std::uint32_t>(leftNearer ? node.Right : node.Left));
+      stack.push_back(static_cast<std::uint32_t>(leftNearer ? node.Left : node.Right));
     }
+    best = std::sqrt(squared);
   }
 
 private:
-  /// A shrinking search for the nearest sample whose normal deviates by more than θ.
-  struct NearestDeviating
+  static constexpr std::uint32_t LeafSize = 8;
+  struct Node
   {
-    const PointList<3>& Normals;
-    const Vec3& Normal;
-    double CosTheta;
-    double Squared;
-    void init() {}
-    bool full() const { return true; }
-    double worstDist() const { return this->Squared; }
-    bool addPoint(double squaredDistance, std::uint32_t id)
-    {
-      const Vec3& other = this->Normals[id];
-      if (squaredDistance < this->Squared && this->Normal.dot(other) < this->CosTheta && other.squaredNorm() > 0.0)
-      {
-        this->Squared = squaredDistance;
-      }
-      return true;
-    }
+    Vec3 Low, High;
+    Vec3 Axis;               // unit mean of the normals
+    double CosSpread, SinSpread; // largest angle between a normal and Axis
+    std::uint32_t Begin, End;
+    std::int32_t Left = -1, Right = -1;
   };
 
-  struct Part
+  static double SquaredDistance(const Node& node, const Vec3& p)
   {
-    std::vector<std::uint32_t> Ids;
-    PointList<3> Points;
-    PointList<3> Normals;
-    Vec3 Axis = Vec3::UnitZ();
-    double Spread = 0.0;
-    std::unique_ptr<KdTree<3>> Tree;
-  };
-  static constexpr double RightAngle = 0.5 * 3.14159265358979323846;
-  const SurfaceSample& Sample;
-  std::unique_ptr<KdTree<3>> All;
-  std::vector<Part> Parts;
+    return (node.Low - p).cwiseMax(p - node.High).cwiseMax(0.0).squaredNorm();
+  }
+
+  /// Every normal of the node within θ of n: angle(n, axis) + spread <= θ, that is
+  /// n·axis >= cos(θ - spread) (only when spread <= θ).
+  static bool Within(const Node& node, const Vec3& n, double cosTheta, double sinTheta)
+  {
+    if (node.CosSpread < cosTheta)
+    {
+      return false;
+    }
+    return n.dot(node.Axis) >= cosTheta * node.CosSpread + sinTheta * node.SinSpread;
+  }
+
+  std::int32_t Build(std::uint32_t begin, std::uint32_t end)
+  {
+    const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
+    this->Nodes.emplace_back();
+    Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 high = -low;
+    Vec3 sum = Vec3::Zero();
+    for (std::uint32_t k = begin; k < end; ++k)
+    {
+      const std::uint32_t j = this->Order[k];
+      low = low.cwiseMin(this->Points[j]);
+      high = high.cwiseMax(this->Points[j]);
+      sum += this->Normals[j].normalized();
+    }
+    const Vec3 axis = sum.norm() > 1e-12 * (end - begin) ? Vec3(sum.normalized()) : this->Normals[this->Order[begin]].normalized();
+    double cosSpread = 1.0;
+    for (std::uint32_t k = begin; k < end; ++k)
+    {
+      cosSpread = std::min(cosSpread, std::clamp(axis.dot(this->Normals[this->Order[k]].normalized()), -1.0, 1.0));
+    }
+    {
+      Node& node = this->Nodes[id];
+      node.Low = low;
+      node.High = high;
+      node.Axis = axis;
+      // Rounded outward a little: a cone must hold its normals, never the reverse.
+      node.CosSpread = std::max(-1.0, cosSpread - 1e-12);
+      node.SinSpread = std::sqrt(std::max(0.0, 1.0 - node.CosSpread * node.CosSpread));
+      node.Begin = begin;
+      node.End = end;
+    }
+    if (end - begin <= LeafSize)
+    {
+      return id;
+    }
+    int axisOfSplit = 0;
+    (high - low).maxCoeff(&axisOfSplit);
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
+      [&](std::uint32_t a, std::uint32_t b) { return this->Points[a][axisOfSplit] < this->Points[b][axisOfSplit]; });
+    const std::int32_t left = this->Build(begin, middle);
+    const std::int32_t right = this->Build(middle, end);
+    this->Nodes[id].Left = left;
+    this->Nodes[id].Right = right;
+    return id;
+  }
+
+  const PointList<3>& Points;
+  const PointList<3>& Normals;
+  std::vector<std::uint32_t> Order;
+  std::vector<Node> Nodes;
 };
 
-double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, double theta, double spacing)
+double LipschitzRadius(const NormalConeTree& tree, const SurfaceSample& sample, double theta, double spacing)
 {
-  buckets.Prepare(theta);
   const std::size_t n = sample.Points.size();
   if (n < 2)
   {
@@ -204,12 +208,12 @@ double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, doub
     box.Add(p);
   }
   const double cosTheta = std::cos(theta);
+  const double sinTheta = std::sin(theta);
   // A random order makes the running minimum fall fast, so later searches are small.
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
   std::shuffle(order.begin(), order.end(), std::mt19937(12345));
   double best = box.Diagonal();
-  const std::vector<double> skip = buckets.SkipThresholds(theta);
   // From growing subsets of the points: r(p) changes by at most |p - q| from q to p (lr is
   // 1-Lipschitz, Lemma 3.2), so a subset's minimum less its covering radius bounds the
   // minimum from below. Once that minimum is large against the covering radius it is good
@@ -226,7 +230,7 @@ double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, doub
     std::atomic<double> shared{ best };
     ParallelFor(subset - done, [&](std::size_t k) {
       double local = shared.load(std::memory_order_relaxed);
-      buckets.Query(order[done + k], theta, cosTheta, skip, local);
+      tree.Query(order[done + k], cosTheta, sinTheta, local);
       double current = shared.load(std::memory_order_relaxed);
       while (local < current && !shared.compare_exchange_weak(current, local))
       {
@@ -252,8 +256,8 @@ double LipschitzRadius(NormalBuckets& buckets, const SurfaceSample& sample, doub
 
 double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double spacing)
 {
-  NormalBuckets buckets(sample);
-  return LipschitzRadius(buckets, sample, theta, spacing);
+  const NormalConeTree tree(sample);
+  return LipschitzRadius(tree, sample, theta, spacing);
 }
 
 LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampleSpacing,
@@ -281,10 +285,10 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
     candidates.push_back(std::min(thetaMin * 1.0001, 0.5 * (thetaMin + thetaMax)));
   }
   std::ostringstream explanation;
-  NormalBuckets buckets(sample);
+  const NormalConeTree tree(sample);
   for (double theta : candidates)
   {
-    const double radius = LipschitzRadius(buckets, sample, theta, sampleSpacing);
+    const double radius = LipschitzRadius(tree, sample, theta, sampleSpacing);
     if (radius < 3.0 * sampleSpacing)
     {
       continue; // a crease or a feature below the sample's resolution
@@ -310,7 +314,7 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
   {
     const double practicalTheta = 150.0 * Degree;
     certificate.Theta = practicalTheta;
-    certificate.LipschitzRadius = LipschitzRadius(buckets, sample, practicalTheta, sampleSpacing);
+    certificate.LipschitzRadius = LipschitzRadius(tree, sample, practicalTheta, sampleSpacing);
     certificate.Epsilon = ChewTheoremEpsilonFactor(thetaMax) *
       std::max(certificate.LipschitzRadius, 3.0 * sampleSpacing);
     explanation << "Theorem 7.1 does not apply: no theta below "

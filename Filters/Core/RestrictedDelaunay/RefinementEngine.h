@@ -394,20 +394,19 @@ public:
     return false;
   }
 
-  /// The restricted facets incident to a vertex.
-  void Around(VertexHandle v, std::vector<std::pair<FacetKey, const RestrictedFacet*>>& facets)
+  /// The restricted facets incident to a vertex, from the per-vertex index that Register
+  /// and Unregister keep (no walk through the triangulation, no hash lookups).
+  void Around(VertexHandle v, std::vector<std::pair<FacetKey, const RestrictedFacet*>>& facets) const
   {
     facets.clear();
-    this->Incident.clear();
-    this->Tr.finite_incident_facets(v, std::back_inserter(this->Incident));
-    for (const Facet& f : this->Incident)
+    const std::uint32_t id = v->info();
+    if (id >= this->ByVertex.size())
     {
-      const FacetKey key = this->Key(f.first, f.second);
-      const auto found = this->Restricted.find(key);
-      if (found != this->Restricted.end())
-      {
-        facets.emplace_back(key, &found->second);
-      }
+      return;
+    }
+    for (const Entry* entry : this->ByVertex[id])
+    {
+      facets.emplace_back(entry->first, &entry->second);
     }
   }
 
@@ -555,7 +554,22 @@ private:
 
   void Unregister(const FacetKey& key)
   {
-    if (this->Restricted.erase(key) > 0 && this->Observer)
+    const auto found = this->Restricted.find(key);
+    if (found == this->Restricted.end())
+    {
+      return;
+    }
+    const Entry* entry = &*found;
+    for (const VertexHandle& v : key)
+    {
+      std::vector<const Entry*>& around = this->ByVertex[v->info()];
+      const auto at = std::find(around.begin(), around.end(), entry);
+      // Order kept (erase, not swap-and-pop): it is the order facets appeared in, which
+      // makes ties in the disk checks resolve the same way whatever was removed.
+      around.erase(at);
+    }
+    this->Restricted.erase(found);
+    if (this->Observer)
     {
       this->Observer(key);
     }
@@ -733,14 +747,27 @@ private:
     }
     record.Priority = this->Bad(record);
     record.Stamp = ++this->Clock;
-    this->Restricted[key] = record;
+    const auto [entry, inserted] = this->Restricted.insert_or_assign(key, std::move(record));
+    if (inserted)
+    {
+      for (const VertexHandle& v : key)
+      {
+        const std::uint32_t id = v->info();
+        if (id >= this->ByVertex.size())
+        {
+          this->ByVertex.resize(std::max<std::size_t>(id + 1, 2 * this->ByVertex.size()));
+        }
+        this->ByVertex[id].push_back(&*entry);
+      }
+    }
+    const RestrictedFacet& stored = entry->second;
     if (this->Observer)
     {
       this->Observer(key);
     }
-    if (record.Priority > 0.0)
+    if (stored.Priority > 0.0)
     {
-      this->Queue.push({ record.Priority, key, record.Stamp, Ids(key) });
+      this->Queue.push({ stored.Priority, key, stored.Stamp, Ids(key) });
     }
   }
 
@@ -749,6 +776,10 @@ private:
   Box3 Region;
   Triangulation Tr;
   std::unordered_map<FacetKey, RestrictedFacet, FacetKeyHash> Restricted;
+  using Entry = typename std::unordered_map<FacetKey, RestrictedFacet, FacetKeyHash>::value_type;
+  /// Per vertex (by info id): its restricted facets, in the order they appeared (entries of
+  /// Restricted: an unordered_map never moves them).
+  std::vector<std::vector<const Entry*>> ByVertex;
   std::priority_queue<QueueEntry> Queue;
   std::uint64_t Clock = 0;
   std::uint32_t NextId = 0;

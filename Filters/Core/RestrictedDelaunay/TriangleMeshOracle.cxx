@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 namespace faithful
@@ -28,6 +29,203 @@ Vec3 FromCgal(const K::Point_3& p)
 {
   return Vec3(p.x(), p.y(), p.z());
 }
+
+/// Which triangles a segment can cross: a bounding-volume tree (boxes enlarged a little,
+/// so rounding never loses a triangle) and, per triangle, a floating-point test that only
+/// rejects what is certainly missed: both ends on one side of its plane by more than the
+/// plane's error bound, or the crossing of the plane outside an edge by more than the
+/// crossing's error bound. What survives goes to CGAL's exact intersection, so the answer is
+/// CGAL's; the filter spares its predicates on the many large triangles of a CAD model
+/// whose boxes a dual edge passes through.
+class SegmentCandidates
+{
+public:
+  SegmentCandidates(const std::vector<CgalTriangle>& triangles, double scale)
+  {
+    constexpr double eps = std::numeric_limits<double>::epsilon();
+    this->Planes.reserve(triangles.size());
+    for (const CgalTriangle& t : triangles)
+    {
+      Plane plane;
+      plane.Vertices = { FromCgal(t[0]), FromCgal(t[1]), FromCgal(t[2]) };
+      const Vec3 e1 = plane.Vertices[1] - plane.Vertices[0];
+      const Vec3 e2 = plane.Vertices[2] - plane.Vertices[0];
+      const Vec3 cross = e1.cross(e2);
+      const double area2 = cross.norm();
+      plane.Normal = area2 > 0.0 ? Vec3(cross / area2) : Vec3::Zero();
+      // The computed unit normal turns by about eps |e1||e2| / |e1 x e2| from the true one:
+      // times the largest distance a query point can be from the triangle, with room.
+      const double conditioning = area2 > 0.0 ? e1.norm() * e2.norm() / area2 : 0.0;
+      plane.Margin = area2 > 0.0 ? (1e-10 + 64.0 * eps * (1.0 + conditioning)) * scale
+                                 : std::numeric_limits<double>::infinity();
+      this->Planes.push_back(plane);
+    }
+    this->Order.resize(triangles.size());
+    for (std::uint32_t k = 0; k < this->Order.size(); ++k)
+    {
+      this->Order[k] = k;
+    }
+    this->BoxMargin = 1e-9 * scale;
+    if (!this->Order.empty())
+    {
+      this->Build(0, static_cast<std::uint32_t>(this->Order.size()));
+    }
+  }
+
+  /// Calls visit(t) for every triangle t that segment ab may cross.
+  template <class Visit>
+  void ForEach(const Vec3& a, const Vec3& b, Visit&& visit) const
+  {
+    if (this->Nodes.empty())
+    {
+      return;
+    }
+    const Vec3 d = b - a;
+    thread_local std::vector<std::uint32_t> stack;
+    stack.assign(1, 0u);
+    while (!stack.empty())
+    {
+      const Node& node = this->Nodes[stack.back()];
+      stack.pop_back();
+      if (!Crosses(node, a, d))
+      {
+        continue;
+      }
+      if (node.Left >= 0)
+      {
+        stack.push_back(static_cast<std::uint32_t>(node.Left));
+        stack.push_back(static_cast<std::uint32_t>(node.Right));
+        continue;
+      }
+      for (std::uint32_t k = node.Begin; k < node.End; ++k)
+      {
+        if (this->MayCross(this->Planes[this->Order[k]], a, b, d))
+        {
+          visit(this->Order[k]);
+        }
+      }
+    }
+  }
+
+private:
+  struct Plane
+  {
+    std::array<Vec3, 3> Vertices;
+    Vec3 Normal;
+    double Margin; ///< error bound of a signed distance to the plane
+  };
+  struct Node
+  {
+    Vec3 Low, High;
+    std::uint32_t Begin, End;
+    std::int32_t Left = -1, Right = -1;
+  };
+  static constexpr std::uint32_t LeafSize = 4;
+
+  /// Slab test of a + t d, t in [0, 1], against the (enlarged) box.
+  static bool Crosses(const Node& node, const Vec3& a, const Vec3& d)
+  {
+    double low = 0.0, high = 1.0;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (d[axis] == 0.0)
+      {
+        if (a[axis] < node.Low[axis] || a[axis] > node.High[axis])
+        {
+          return false;
+        }
+        continue;
+      }
+      const double inverse = 1.0 / d[axis];
+      double t0 = (node.Low[axis] - a[axis]) * inverse;
+      double t1 = (node.High[axis] - a[axis]) * inverse;
+      if (t0 > t1)
+      {
+        std::swap(t0, t1);
+      }
+      low = std::max(low, t0);
+      high = std::min(high, t1);
+      if (low > high)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  static bool MayCross(const Plane& plane, const Vec3& a, const Vec3& b, const Vec3& d)
+  {
+    const double m = plane.Margin;
+    const double da = plane.Normal.dot(a - plane.Vertices[0]);
+    const double db = plane.Normal.dot(b - plane.Vertices[0]);
+    if ((da > m && db > m) || (da < -m && db < -m))
+    {
+      return false;
+    }
+    const double gap = da - db;
+    if (!(std::abs(gap) > 4.0 * m))
+    {
+      return true; // nearly parallel or touching: CGAL decides
+    }
+    // Where ab crosses the plane, and how far that point can be off (da, db each off by m).
+    const Vec3 p = a + (da / gap) * d;
+    const double error = 2.0 * (m + m * (std::abs(da) + std::abs(db)) * d.norm() / (gap * gap)) + m;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Vec3& u = plane.Vertices[k];
+      const Vec3 edge = plane.Vertices[(k + 1) % 3] - u;
+      // Signed distance of p from the edge's line, inward positive, times |edge|.
+      if (plane.Normal.dot(edge.cross(p - u)) < -error * edge.norm())
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  std::int32_t Build(std::uint32_t begin, std::uint32_t end)
+  {
+    const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
+    this->Nodes.emplace_back();
+    Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 high = -low;
+    for (std::uint32_t k = begin; k < end; ++k)
+    {
+      for (const Vec3& v : this->Planes[this->Order[k]].Vertices)
+      {
+        low = low.cwiseMin(v);
+        high = high.cwiseMax(v);
+      }
+    }
+    this->Nodes[id].Low = low - Vec3::Constant(this->BoxMargin);
+    this->Nodes[id].High = high + Vec3::Constant(this->BoxMargin);
+    this->Nodes[id].Begin = begin;
+    this->Nodes[id].End = end;
+    if (end - begin <= LeafSize)
+    {
+      return id;
+    }
+    int axis = 0;
+    (high - low).maxCoeff(&axis);
+    const std::uint32_t middle = begin + (end - begin) / 2;
+    auto centroid = [&](std::uint32_t t) {
+      const auto& v = this->Planes[t].Vertices;
+      return v[0][axis] + v[1][axis] + v[2][axis];
+    };
+    std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
+      [&](std::uint32_t x, std::uint32_t y) { return centroid(x) < centroid(y); });
+    const std::int32_t left = this->Build(begin, middle);
+    const std::int32_t right = this->Build(middle, end);
+    this->Nodes[id].Left = left;
+    this->Nodes[id].Right = right;
+    return id;
+  }
+
+  std::vector<Plane> Planes;
+  std::vector<std::uint32_t> Order;
+  std::vector<Node> Nodes;
+  double BoxMargin = 0.0;
+};
 } // namespace
 
 struct TriangleMeshOracle::Internals
@@ -36,6 +234,7 @@ struct TriangleMeshOracle::Internals
   std::vector<Vec3> Normals;           ///< per entry of Triangles
   std::vector<std::uint32_t> Labels;   ///< per entry of Triangles (empty: none given)
   Tree AabbTree;
+  std::unique_ptr<SegmentCandidates> Candidates;
   Box3 Box;
   double Deviation = 0.0;
   double TotalArea = 0.0;
@@ -119,6 +318,9 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
   }
   // Distance queries (OutwardNormal, SquaredDistance) build CGAL's search tree on first use.
   s.AabbTree.rebuild(s.Triangles.begin(), s.Triangles.end());
+  // Dual edges are clipped to Bounds(): no query point is farther from a triangle than its
+  // diagonal.
+  s.Candidates = std::make_unique<SegmentCandidates>(s.Triangles, 2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
 
   // Normal deviation between non-disjoint facets: all pairs around each vertex.
   std::vector<std::vector<std::uint32_t>> around(mesh.Points.size());
@@ -183,28 +385,28 @@ void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vec
   labels.resize(first);
   if (segment.is_degenerate())
   {
-    return; // one traversal, all_intersections: a do_intersect first would repeat it on hits
+    return;
   }
-  using Intersection = Tree::Intersection_and_primitive_id<K::Segment_3>::Type;
-  thread_local std::vector<Intersection> found;
   thread_local std::vector<std::pair<Vec3, std::uint32_t>> labeled;
-  found.clear();
   labeled.clear();
-  this->Self->AabbTree.all_intersections(segment, std::back_inserter(found));
   const bool hasLabels = !this->Self->Labels.empty();
-  for (const Intersection& intersection : found)
-  {
-    const auto t = static_cast<std::size_t>(intersection.second - this->Self->Triangles.cbegin());
+  const std::vector<CgalTriangle>& triangles = this->Self->Triangles;
+  this->Self->Candidates->ForEach(a, b, [&](std::uint32_t t) {
+    const auto intersection = CGAL::intersection(segment, triangles[t]);
+    if (!intersection)
+    {
+      return;
+    }
     const std::uint32_t label = hasLabels ? this->Self->Labels[t] : 0u;
-    if (const K::Point_3* p = boost::get<K::Point_3>(&intersection.first))
+    if (const K::Point_3* p = boost::get<K::Point_3>(&*intersection))
     {
       labeled.emplace_back(FromCgal(*p), label);
     }
-    else if (const K::Segment_3* s = boost::get<K::Segment_3>(&intersection.first))
+    else if (const K::Segment_3* s = boost::get<K::Segment_3>(&*intersection))
     {
       labeled.emplace_back(FromCgal(CGAL::midpoint(s->source(), s->target())), label);
     }
-  }
+  });
   // Ordered from a; a crossing through a mesh edge or vertex is reported by every triangle
   // that has it, so merge what coincides (per label: an edge between two parts is on both).
   std::sort(labeled.begin(), labeled.end(), [&](const auto& p, const auto& q) {
