@@ -145,17 +145,8 @@ public:
         this->Dirty.insert(v->info());
       }
     });
-    this->InsertBoundingPoints();
-    for (std::uint32_t b = 0; b < this->Protection.Balls().size(); ++b)
-    {
-      if (this->Protection.Balls()[b].Alive)
-      {
-        ++this->Result.InitialBalls;
-        this->InsertBall(b);
-      }
-    }
+    this->InsertInitialPoints();
     this->Protection.TakeChanges();
-    this->InsertSeeds();
     this->Mesh2Complex();
     this->Result.MeshingSeconds = Seconds(start);
     this->Collect();
@@ -302,28 +293,75 @@ private:
     }
   }
 
-  void InsertBoundingPoints()
+  /// The initial weighted points, inserted in one batch: eight points far outside the model
+  /// (they make the triangulation 3D from the start, a flat model's balls being coplanar,
+  /// and every dual edge near D finite), the protecting balls, and seeds on the 2-faces
+  /// without a boundary curve.
+  void InsertInitialPoints()
   {
-    // Eight points far outside the model make the triangulation 3D from the start (the balls
-    // of a flat model are coplanar) and every dual edge near D finite.
+    std::vector<Engine::Site> sites;
+    std::vector<VertexLabel> labels;
     const Box3 box = this->Oracle.Bounds();
     const Vec3 middle = 0.5 * (box.Low + box.High);
     const Vec3 half = 0.5 * (box.High - box.Low) + Vec3::Constant(box.Diagonal());
-    std::vector<Engine::Site> corners;
     for (int k = 0; k < 8; ++k)
     {
       const Vec3 sign((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-      corners.push_back(rdt::Regular::MakeSite(middle + sign.cwiseProduct(half), 0.0));
+      sites.push_back(rdt::Regular::MakeSite(middle + sign.cwiseProduct(half), 0.0));
+      labels.emplace_back();
     }
-    this->Refinement.InsertInitial(corners);
-    this->Labels.resize(8);
-    this->Handles.resize(8);
-    for (auto v = this->Refinement.GetTriangulation().finite_vertices_begin();
-         v != this->Refinement.GetTriangulation().finite_vertices_end(); ++v)
+    const auto& balls = this->Protection.Balls();
+    for (std::uint32_t b = 0; b < balls.size(); ++b)
     {
-      this->Handles[v->info()] = v;
+      if (balls[b].Alive)
+      {
+        ++this->Result.InitialBalls;
+        sites.push_back(rdt::Regular::MakeSite(balls[b].Center, balls[b].Radius * balls[b].Radius));
+        VertexLabel& label = labels.emplace_back();
+        label.Dimension = balls[b].Corner >= 0 ? 0 : 1;
+        label.Face = balls[b].Corner >= 0 ? static_cast<std::uint32_t>(balls[b].Corner) : balls[b].Curve;
+        label.Ball = b;
+      }
     }
-    this->BallVertex.resize(this->Protection.Balls().size());
+    for (const auto& [patch, seed] : this->Seeds())
+    {
+      sites.push_back(rdt::Regular::MakeSite(seed, 0.0));
+      VertexLabel& label = labels.emplace_back();
+      label.Dimension = 2;
+      label.Face = patch;
+    }
+    std::vector<VertexHandle> handles;
+    this->Refinement.InsertInitial(sites, &handles);
+    this->BallVertex.assign(balls.size(), VertexHandle());
+    for (std::size_t k = 0; k < sites.size(); ++k)
+    {
+      const VertexHandle v = handles[k];
+      if (v == VertexHandle())
+      {
+        if (labels[k].Ball != NoBall)
+        {
+          this->HiddenBalls.insert(labels[k].Ball);
+        }
+        continue;
+      }
+      const std::uint32_t id = v->info();
+      if (id >= this->Labels.size())
+      {
+        this->Labels.resize(id + 1);
+        this->Handles.resize(id + 1);
+      }
+      this->Labels[id] = labels[k];
+      this->Handles[id] = v;
+      this->Dirty.insert(id);
+      if (labels[k].Ball != NoBall)
+      {
+        this->BallVertex[labels[k].Ball] = v;
+      }
+      else if (labels[k].Dimension == 2)
+      {
+        ++this->Result.SeedPoints;
+      }
+    }
   }
 
   bool InsertBall(std::uint32_t b)
@@ -403,10 +441,11 @@ private:
     return true;
   }
 
-  void InsertSeeds()
+  /// Points on the 2-faces without a boundary curve (closed smooth components), by patch:
+  /// the paper assumes every element has a boundary, from which refinement starts.
+  std::vector<std::pair<std::uint32_t, Vec3>> Seeds() const
   {
-    // 2-faces without a boundary curve (closed smooth components) get a few points: the
-    // paper assumes every element has a boundary, from which refinement starts.
+    std::vector<std::pair<std::uint32_t, Vec3>> seeds;
     std::vector<char> bounded(this->Complex.NumberOfPatches, 0);
     for (const auto& list : this->CurveExpected)
     {
@@ -441,9 +480,9 @@ private:
       for (int seed = 0; seed < 9; ++seed)
       {
         const Vec3 p = this->Mesh.Points[list[pick]];
-        if (seed > 0 && this->InsertSurfacePoint(p, patch, Engine::CellHandle()))
+        if (seed > 0)
         {
-          ++this->Result.SeedPoints;
+          seeds.emplace_back(patch, p);
         }
         for (std::size_t k = 0; k < list.size(); ++k)
         {
@@ -452,6 +491,7 @@ private:
         pick = static_cast<std::uint32_t>(std::max_element(distance.begin(), distance.end()) - distance.begin());
       }
     }
+    return seeds;
   }
 
   // ---- the disk condition ----

@@ -232,9 +232,17 @@ public:
   const Triangulation& GetTriangulation() const { return this->Tr; }
 
   /// Insertion along a Hilbert curve (deterministic, unlike CGAL's randomised range
-  /// insertion), then one scan of all facets. Returns false when the sites do not span 3D.
-  bool InsertInitial(std::vector<Site> sites)
+  /// insertion) into the empty triangulation, then one scan of all facets: much cheaper than
+  /// one Insert per site, whose stars in a sparse triangulation have long dual edges. Vertex
+  /// ids follow the insertion order. handles (optional): per site, its vertex at the end
+  /// (null when it repeats an earlier site or, weighted, is hidden). Returns false when the
+  /// triangulation is not empty or the sites do not span 3D.
+  bool InsertInitial(std::vector<Site> sites, std::vector<VertexHandle>* handles = nullptr)
   {
+    if (this->Tr.number_of_vertices() > 0)
+    {
+      return false;
+    }
     // Sorted through their bare points, which serves weighted sites too.
     std::vector<Point> bare;
     bare.reserve(sites.size());
@@ -251,16 +259,43 @@ public:
       typename CGAL::Pointer_property_map<Point>::const_type>;
     const std::vector<Point>& sorted = bare;
     CGAL::hilbert_sort(order.begin(), order.end(), SortTraits(CGAL::make_property_map(sorted)));
+    // (vertex, site) in insertion order. A site equal to an earlier one returns that vertex;
+    // a slot freed by a hidden vertex can be reused: the last pair of a vertex is its site.
+    std::vector<std::pair<VertexHandle, std::size_t>> placed;
     VertexHandle hint;
     for (const std::size_t k : order)
     {
       const Site& site = sites[k];
-      const std::size_t before = this->Tr.number_of_vertices();
       const VertexHandle v = hint == VertexHandle() ? this->Tr.insert(site) : this->Tr.insert(site, hint->cell());
-      if (v != VertexHandle() && this->Tr.number_of_vertices() > before)
+      if (v != VertexHandle() && v->point() == site)
       {
-        v->info() = this->NextId++;
+        placed.emplace_back(v, k);
         hint = v;
+      }
+    }
+    std::unordered_map<const void*, std::size_t> last;
+    for (std::size_t k = 0; k < placed.size(); ++k)
+    {
+      last[&*placed[k].first] = k;
+    }
+    std::vector<std::pair<std::size_t, VertexHandle>> alive;
+    for (auto v = this->Tr.finite_vertices_begin(); v != this->Tr.finite_vertices_end(); ++v)
+    {
+      const auto found = last.find(&*v);
+      alive.emplace_back(found != last.end() ? found->second : placed.size(), v);
+    }
+    std::sort(alive.begin(), alive.end(),
+      [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (handles)
+    {
+      handles->assign(sites.size(), VertexHandle());
+    }
+    for (const auto& [sequence, v] : alive)
+    {
+      v->info() = this->NextId++;
+      if (handles && sequence < placed.size())
+      {
+        (*handles)[placed[sequence].second] = v;
       }
     }
     if (this->Tr.dimension() < 3)

@@ -81,20 +81,27 @@ public:
       return;
     }
     const Vec3 d = b - a;
+    const Ray ray(a, d);
+    if (!ray.Crosses(this->Nodes[0]))
+    {
+      return;
+    }
     thread_local std::vector<std::uint32_t> stack;
     stack.assign(1, 0u);
     while (!stack.empty())
     {
       const Node& node = this->Nodes[stack.back()];
       stack.pop_back();
-      if (!Crosses(node, a, d))
-      {
-        continue;
-      }
       if (node.Left >= 0)
       {
-        stack.push_back(static_cast<std::uint32_t>(node.Left));
-        stack.push_back(static_cast<std::uint32_t>(node.Right));
+        // Children tested before they are pushed: most boxes a dual edge meets are leaves'.
+        for (const std::int32_t child : { node.Left, node.Right })
+        {
+          if (ray.Crosses(this->Nodes[child]))
+          {
+            stack.push_back(static_cast<std::uint32_t>(child));
+          }
+        }
         continue;
       }
       for (std::uint32_t k = node.Begin; k < node.End; ++k)
@@ -122,36 +129,51 @@ private:
   };
   static constexpr std::uint32_t LeafSize = 4;
 
-  /// Slab test of a + t d, t in [0, 1], against the (enlarged) box.
-  static bool Crosses(const Node& node, const Vec3& a, const Vec3& d)
+  /// The segment a + t d, t in [0, 1], with what the slab test needs once per query.
+  struct Ray
   {
-    double low = 0.0, high = 1.0;
-    for (int axis = 0; axis < 3; ++axis)
+    Ray(const Vec3& a, const Vec3& d)
+      : Origin(a)
     {
-      if (d[axis] == 0.0)
+      for (int axis = 0; axis < 3; ++axis)
       {
-        if (a[axis] < node.Low[axis] || a[axis] > node.High[axis])
+        Flat[axis] = d[axis] == 0.0;
+        Inverse[axis] = Flat[axis] ? 0.0 : 1.0 / d[axis];
+      }
+    }
+    /// Slab test against the (enlarged) box of a node.
+    bool Crosses(const Node& node) const
+    {
+      double low = 0.0, high = 1.0;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        if (this->Flat[axis])
+        {
+          if (this->Origin[axis] < node.Low[axis] || this->Origin[axis] > node.High[axis])
+          {
+            return false;
+          }
+          continue;
+        }
+        double t0 = (node.Low[axis] - this->Origin[axis]) * this->Inverse[axis];
+        double t1 = (node.High[axis] - this->Origin[axis]) * this->Inverse[axis];
+        if (t0 > t1)
+        {
+          std::swap(t0, t1);
+        }
+        low = std::max(low, t0);
+        high = std::min(high, t1);
+        if (low > high)
         {
           return false;
         }
-        continue;
       }
-      const double inverse = 1.0 / d[axis];
-      double t0 = (node.Low[axis] - a[axis]) * inverse;
-      double t1 = (node.High[axis] - a[axis]) * inverse;
-      if (t0 > t1)
-      {
-        std::swap(t0, t1);
-      }
-      low = std::max(low, t0);
-      high = std::min(high, t1);
-      if (low > high)
-      {
-        return false;
-      }
+      return true;
     }
-    return true;
-  }
+    Vec3 Origin;
+    Vec3 Inverse;
+    std::array<bool, 3> Flat;
+  };
 
   static bool MayCross(const Plane& plane, const Vec3& a, const Vec3& b, const Vec3& d)
   {
