@@ -15,7 +15,7 @@
 // two-sided Hausdorff distance to the input / λ (vertices and centroids to the input's
 // AABB tree; a barycentric sample of the input at spacing λ/4 to the output's), closed
 // manifold, χ (the input's in brackets), components, self-intersecting pairs (capped 1000).
-//   BenchmarkDelPSC [model.off ...]
+//   BenchmarkDelPSC [--repeat N] [model.off ...]   (the fastest of N alternating runs each)
 #include "BenchmarkMeshes.h"
 #include "Common/KdTree.h"
 #include "Common/TriangleMesh.h"
@@ -34,6 +34,7 @@
 #include <CGAL/make_mesh_3.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -216,7 +217,7 @@ void Print(const Case& c, const Report& r, long inputEuler)
     return;
   }
   const Row& x = r.Result;
-  std::printf("%-10s %8.4g %-10s %7.2f %7.1f %7llu %7llu %6.1f %6.1f %6.3f %6.3f %6s %3ld(%ld) %4llu %5llu\n", c.Name.c_str(),
+  std::printf("%-10s %8.4g %-10s %7.3f %7.1f %7llu %7llu %6.1f %6.1f %6.3f %6.3f %6s %3ld(%ld) %4llu %5llu\n", c.Name.c_str(),
     c.Lambda, x.Method, x.Seconds, x.PeakMB, static_cast<unsigned long long>(x.Vertices),
     static_cast<unsigned long long>(x.Triangles), x.MinAngleAway, x.MinAngleNear, x.OutToInput, x.InputToOut,
     x.Closed ? "yes" : "no", x.Euler, inputEuler, static_cast<unsigned long long>(x.Components),
@@ -229,9 +230,27 @@ int main(int argc, char** argv)
 {
   std::vector<std::pair<std::string, TriangleMesh>> models;
   std::vector<std::string> names;
+  int repeat = 3;
   for (int i = 1; i < argc; ++i)
   {
-    names.push_back(argv[i]);
+    const std::string argument = argv[i];
+    if (argument == "--repeat" && i + 1 < argc)
+    {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (argument == "--help")
+    {
+      std::printf("usage: %s [--repeat N] [model.off ...]\n"
+                  "  --repeat N  runs of each method, alternating, each in a fresh child; the\n"
+                  "              fastest is reported (default 3: this machine's timings vary by\n"
+                  "              +-20%% from run to run)\n",
+        argv[0]);
+      return 0;
+    }
+    else
+    {
+      names.push_back(argument);
+    }
   }
   if (names.empty())
   {
@@ -253,8 +272,9 @@ int main(int argc, char** argv)
     std::string name = path.substr(path.find_last_of('/') + 1);
     models.emplace_back(name.substr(0, name.find('.')), mesh);
   }
-  std::printf("# DelPSC beside CGAL %s Mesh_3 with features (surface only), single-threaded; lambda as faithful's default\n",
-    CGAL_VERSION_STR);
+  std::printf("# DelPSC beside CGAL %s Mesh_3 with features (surface only), single-threaded; lambda as faithful's default;"
+              " fastest of %d alternating runs\n",
+    CGAL_VERSION_STR, repeat);
   std::printf("%-10s %8s %-10s %7s %7s %7s %7s %6s %6s %6s %6s %6s %7s %4s %5s\n", "model", "lambda", "method",
     "time_s", "peak_MB", "verts", "tris", "angAwy", "angNr", "out/l", "in/l", "closed", "chi(in)", "comp", "selfx");
   for (auto& [name, mesh] : models)
@@ -278,8 +298,23 @@ int main(int argc, char** argv)
       }
     }
     const long euler = faithful::AnalyzeTopology(mesh.Triangles).EulerCharacteristic;
-    Print(c, faithful::testing::RunInChild<Report>([&] { return RunFaithful(c); }), euler);
-    Print(c, faithful::testing::RunInChild<Report>([&] { return RunCgal(c); }), euler);
+    // Alternating runs, the fastest of each kept: both see the same machine load.
+    Report faithfulBest, cgalBest;
+    for (int run = 0; run < repeat; ++run)
+    {
+      const Report f = faithful::testing::RunInChild<Report>([&] { return RunFaithful(c); });
+      const Report g = faithful::testing::RunInChild<Report>([&] { return RunCgal(c); });
+      if (run == 0 || (f.Ok && f.Result.Seconds < faithfulBest.Result.Seconds))
+      {
+        faithfulBest = f;
+      }
+      if (run == 0 || (g.Ok && g.Result.Seconds < cgalBest.Result.Seconds))
+      {
+        cgalBest = g;
+      }
+    }
+    Print(c, faithfulBest, euler);
+    Print(c, cgalBest, euler);
   }
   return 0;
 }

@@ -5,6 +5,8 @@
 #include "RestrictedDelaunay/RefinementEngine.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
+#include <CGAL/convex_hull_3.h>
+
 #include <algorithm>
 #include <chrono>
 #include <future>
@@ -877,7 +879,7 @@ double Extent(const PointList<3>& points, const Vec3& n)
 /// the smallest dimension of its bounding box turned to fit, so that λ does not depend on
 /// the model's orientation. Candidates: the triangles' normals (a CAD model's width is
 /// across faces) and a spread of directions; the best one is polished by pattern search.
-double MinimumWidth(const TriangleMesh& mesh, const PointList<3>& normals, const Vec3* across, Vec3& direction)
+double MinimumWidth(const PointList<3>& points, const PointList<3>& normals, const Vec3* across, Vec3& direction)
 {
   auto admissible = [&](Vec3 n) {
     if (across)
@@ -904,7 +906,7 @@ double MinimumWidth(const TriangleMesh& mesh, const PointList<3>& normals, const
   // True when the direction c (made admissible) is narrower than the best so far.
   auto tryDirection = [&](const Vec3& c) {
     const Vec3 n = admissible(c);
-    const double w = n.squaredNorm() > 0.0 ? Extent(mesh.Points, n) : best;
+    const double w = n.squaredNorm() > 0.0 ? Extent(points, n) : best;
     if (w < best)
     {
       best = w;
@@ -940,14 +942,30 @@ double DefaultLambda(const TriangleMesh& mesh)
   {
     box.Add(p);
   }
+  // Widths are the convex hull's: its vertices (exact predicates) stand for all points.
+  PointList<3> hull;
+  {
+    std::vector<rdt::Point> input, extreme;
+    input.reserve(mesh.Points.size());
+    for (const Vec3& p : mesh.Points)
+    {
+      input.push_back(rdt::ToPoint(p));
+    }
+    CGAL::extreme_points_3(input, std::back_inserter(extreme));
+    for (const rdt::Point& p : extreme)
+    {
+      hull.push_back(rdt::ToVec(p));
+    }
+  }
+  const PointList<3>& points = hull.size() >= 3 ? hull : mesh.Points;
   Vec3 first;
-  const double width = MinimumWidth(mesh, normals, nullptr, first);
+  const double width = MinimumWidth(points, normals, nullptr, first);
   if (width >= 0.01 * box.Diagonal())
   {
     return 0.05 * width;
   }
   Vec3 second;
-  return 0.05 * MinimumWidth(mesh, normals, &first, second);
+  return 0.05 * MinimumWidth(points, normals, &first, second);
 }
 } // namespace
 
