@@ -34,6 +34,12 @@ target_link_libraries(FaithfulCore
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL Threads::Threads)
 target_compile_features(FaithfulCore PUBLIC cxx_std_17)
+# Calls inside the library bind inside it (no PLT indirection, and the compiler may inline
+# across its own functions): the refinement loops call small functions millions of times.
+if (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  target_compile_options(FaithfulCore PRIVATE -fno-semantic-interposition)
+  target_link_options(FaithfulCore PRIVATE -Wl,-Bsymbolic-functions)
+endif ()
 install(TARGETS FaithfulCore EXPORT FaithfulTargets
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"

@@ -123,8 +123,20 @@ struct Regular
       c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), true);
   }
   /// A point of the facet's dual line: the weighted circumcenter of its three vertices.
+  /// Closed form in doubles (the circumcenter's, with squared lengths lowered by the weight
+  /// differences) unless the triangle is too flat for it; then CGAL's robust construction.
   static Vec3 FacetCenter(const Triangulation& t, const Site& p, const Site& q, const Site& r)
   {
+    const Vec3 a = ToVec(p.point());
+    const Vec3 u = ToVec(q.point()) - a, v = ToVec(r.point()) - a;
+    const Vec3 w = u.cross(v);
+    const double w2 = w.squaredNorm();
+    if (w2 > 1e-6 * u.squaredNorm() * v.squaredNorm())
+    {
+      const double lu = u.squaredNorm() - (q.weight() - p.weight());
+      const double lv = v.squaredNorm() - (r.weight() - p.weight());
+      return a + (lu * v.cross(w) + lv * w.cross(u)) / (2.0 * w2);
+    }
     return ToVec(t.geom_traits().construct_weighted_circumcenter_3_object()(p, q, r));
   }
   /// Exact sign of the weighted analogue: s against the facet's smallest orthogonal sphere.
