@@ -6,6 +6,7 @@
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
 #include <CGAL/convex_hull_3.h>
+#include <boost/container/small_vector.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -55,8 +56,9 @@ struct LinkShape
 
 LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
 {
-  thread_local std::vector<std::uint32_t> ids;
-  ids.clear();
+  // Called for every vertex whose umbrella changed: buffers on the stack (a link has a few
+  // dozen vertices), not allocations nor thread-local lookups.
+  boost::container::small_vector<std::uint32_t, 64> ids;
   for (const auto& [a, b] : edges)
   {
     ids.push_back(a);
@@ -64,13 +66,9 @@ LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>
   }
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  // Called for every vertex whose umbrella changed: scratch buffers, not allocations.
-  thread_local std::vector<std::uint32_t> degree, parent, vertices, ones;
-  degree.assign(ids.size(), 0);
-  parent.resize(ids.size());
+  boost::container::small_vector<std::uint32_t, 32> degree(ids.size(), 0), parent(ids.size()),
+    vertices(ids.size(), 0), ones(ids.size(), 0);
   std::iota(parent.begin(), parent.end(), 0u);
-  vertices.assign(ids.size(), 0);
-  ones.assign(ids.size(), 0);
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x)
     {

@@ -4,6 +4,7 @@
 #include "Common/Parallel.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -84,12 +85,13 @@ public:
     }
     const Vec3& p = this->Points[i];
     double squared = best * best;
-    thread_local std::vector<std::uint32_t> stack;
-    stack.assign(1, 0u);
-    while (!stack.empty())
+    // Median splits: a balanced tree, the stack never holds more than its depth + 1 nodes.
+    std::array<std::uint32_t, 128> stack;
+    std::size_t size = 0;
+    stack[size++] = 0u;
+    while (size > 0)
     {
-      const Node& node = this->Nodes[stack.back()];
-      stack.pop_back();
+      const Node& node = this->Nodes[stack[--size]];
       if (SquaredDistance(node, p) >= squared || Within(node, normal, cosTheta, sinTheta))
       {
         continue;
@@ -109,8 +111,8 @@ public:
       }
       // Nearer child last: searched first.
       const bool leftNearer = SquaredDistance(this->Nodes[node.Left], p) <= SquaredDistance(this->Nodes[node.Right], p);
-      stack.push_back(static_cast<std::uint32_t>(leftNearer ? node.Right : node.Left));
-      stack.push_back(static_cast<std::uint32_t>(leftNearer ? node.Left : node.Right));
+      stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Right : node.Left);
+      stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Left : node.Right);
     }
     best = std::sqrt(squared);
   }

@@ -5,6 +5,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <boost/container/small_vector.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -86,12 +87,13 @@ public:
     {
       return;
     }
-    thread_local std::vector<std::uint32_t> stack;
-    stack.assign(1, 0u);
-    while (!stack.empty())
+    // A median-split tree is balanced: the stack never holds more than its depth + 1 nodes.
+    std::array<std::uint32_t, 128> stack;
+    std::size_t size = 0;
+    stack[size++] = 0u;
+    while (size > 0)
     {
-      const Node& node = this->Nodes[stack.back()];
-      stack.pop_back();
+      const Node& node = this->Nodes[stack[--size]];
       if (node.Left >= 0)
       {
         // Children tested before they are pushed: most boxes a dual edge meets are leaves'.
@@ -99,7 +101,7 @@ public:
         {
           if (ray.Crosses(this->Nodes[child]))
           {
-            stack.push_back(static_cast<std::uint32_t>(child));
+            stack[size++] = static_cast<std::uint32_t>(child);
           }
         }
         continue;
@@ -409,8 +411,7 @@ void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vec
   {
     return;
   }
-  thread_local std::vector<std::pair<Vec3, std::uint32_t>> labeled;
-  labeled.clear();
+  boost::container::small_vector<std::pair<Vec3, std::uint32_t>, 8> labeled;
   const bool hasLabels = !this->Self->Labels.empty();
   const std::vector<CgalTriangle>& triangles = this->Self->Triangles;
   this->Self->Candidates->ForEach(a, b, [&](std::uint32_t t) {
