@@ -145,10 +145,6 @@ void StartRow(Row& row, const char* method, double seconds, double before, doubl
   row.GrowthMB = peak - before;
 }
 
-Report RunInChild(const std::function<Report()>& work)
-{
-  return faithful::testing::RunInChild<Report>(work);
-}
 
 
 Box3 MeshBounds(const TriangleMesh& mesh)
@@ -545,10 +541,12 @@ void PrintFailure(const Case& c, const char* method, const Report& report)
 
 int Usage(const char* program)
 {
-  std::printf("usage: %s [--case NAME] [--epsilon-scale S] [--seed N] [--data DIR] [--mesh3-manifold]\n"
+  std::printf("usage: %s [--case NAME] [--epsilon-scale S] [--repeat N] [--seed N] [--data DIR] [--mesh3-manifold]\n"
               "  --case NAME         one of sphere, torus, cube+ball, block-2-holes, dragknob, itemb,\n"
               "                      bunny00, fandisk (default: all)\n"
               "  --epsilon-scale S   epsilon = diag(bounds) / S (default 40)\n"
+              "  --repeat N          runs of each method, alternating, each in a fresh child; the\n"
+              "                      fastest is reported (default 3)\n"
               "  --seed N            seed of CGAL's default random generator (default 1)\n"
               "  --data DIR          folder of the .off inputs (default %s)\n"
               "  --mesh3-manifold    pass CGAL::parameters::manifold() to make_mesh_3\n",
@@ -564,6 +562,7 @@ int main(int argc, char* argv[])
   std::string data = FAITHFUL_TEST_DATA_DIR;
   bool mesh3Manifold = false;
   unsigned seed = 1;
+  int repeat = 3;
   for (int i = 1; i < argc; ++i)
   {
     const std::string option = argv[i];
@@ -584,6 +583,10 @@ int main(int argc, char* argv[])
     else if (option == "--epsilon-scale")
     {
       scale = std::atof(value);
+    }
+    else if (option == "--repeat")
+    {
+      repeat = std::max(1, std::atoi(value));
     }
     else if (option == "--seed")
     {
@@ -625,8 +628,9 @@ int main(int argc, char* argv[])
               "second core for its Lipschitz estimate and (meshes) its input checks\n",
     CGAL_VERSION_STR);
   std::printf("# eps = diag(bounds)/%g; CGAL: angle 30, radius/size eps, distance eps; Mesh_3 without "
-              "features, no cell criterion, no_perturb, no_exude%s; CGAL random seed %u\n",
-    scale, mesh3Manifold ? ", manifold()" : "", seed);
+              "features, no cell criterion, no_perturb, no_exude%s; CGAL random seed %u; fastest of %d "
+              "alternating runs\n",
+    scale, mesh3Manifold ? ", manifold()" : "", seed, repeat);
   std::printf("# out->S, S->out, H = max: Hausdorff distances to the true surface in eps units (dense "
               "sample spacing diag/%g); chi = Euler characteristic, ref = the true surface's; selfX "
               "capped at %zu; peak_MB = ru_maxrss of the method's child (input included), grow_MB = "
@@ -635,7 +639,9 @@ int main(int argc, char* argv[])
   PrintHeader();
 
   auto runCase = [&](const Case& c, bool implicit) {
-    const Report ours = RunInChild([&] { return RunFaithful(c); });
+    const auto [ours, theirs] = faithful::testing::FastestOfAlternating<Report>(repeat,
+      [&] { return RunFaithful(c); },
+      [&] { return implicit ? RunCgalImplicit(c) : RunCgalMesh3(c, mesh3Manifold); });
     if (ours.Ok)
     {
       PrintRow(c, ours.Result);
@@ -644,7 +650,6 @@ int main(int argc, char* argv[])
     {
       PrintFailure(c, "faithful", ours);
     }
-    const Report theirs = RunInChild([&] { return implicit ? RunCgalImplicit(c) : RunCgalMesh3(c, mesh3Manifold); });
     const char* name = implicit ? "cgal-smesh" : "cgal-mesh3";
     if (theirs.Ok)
     {

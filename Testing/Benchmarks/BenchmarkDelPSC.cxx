@@ -298,21 +298,8 @@ int main(int argc, char** argv)
       }
     }
     const long euler = faithful::AnalyzeTopology(mesh.Triangles).EulerCharacteristic;
-    // Alternating runs, the fastest of each kept: both see the same machine load.
-    Report faithfulBest, cgalBest;
-    for (int run = 0; run < repeat; ++run)
-    {
-      const Report f = faithful::testing::RunInChild<Report>([&] { return RunFaithful(c); });
-      const Report g = faithful::testing::RunInChild<Report>([&] { return RunCgal(c); });
-      if (run == 0 || (f.Ok && f.Result.Seconds < faithfulBest.Result.Seconds))
-      {
-        faithfulBest = f;
-      }
-      if (run == 0 || (g.Ok && g.Result.Seconds < cgalBest.Result.Seconds))
-      {
-        cgalBest = g;
-      }
-    }
+    const auto [faithfulBest, cgalBest] = faithful::testing::FastestOfAlternating<Report>(
+      repeat, [&] { return RunFaithful(c); }, [&] { return RunCgal(c); });
     Print(c, faithfulBest, euler);
     Print(c, cgalBest, euler);
   }

@@ -10,11 +10,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <functional>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace faithful::testing
 {
@@ -106,5 +108,27 @@ Report RunInChild(const std::function<Report()>& work)
                           : std::string("child returned no report"));
   }
   return report;
+}
+
+/// Runs two methods `repeat` times each, alternating, every run in a fresh child, and keeps
+/// the fastest successful report of each (Report::Ok, Report::Result.Seconds): both see the
+/// same machine load, which on this machine varies by +-20% from run to run.
+template <class Report>
+std::pair<Report, Report> FastestOfAlternating(
+  int repeat, const std::function<Report()>& first, const std::function<Report()>& second)
+{
+  std::pair<Report, Report> best;
+  auto keep = [](Report& kept, const Report& candidate, int run) {
+    if (run == 0 || (candidate.Ok && (!kept.Ok || candidate.Result.Seconds < kept.Result.Seconds)))
+    {
+      kept = candidate;
+    }
+  };
+  for (int run = 0; run < std::max(1, repeat); ++run)
+  {
+    keep(best.first, RunInChild<Report>(first), run);
+    keep(best.second, RunInChild<Report>(second), run);
+  }
+  return best;
 }
 } // namespace faithful::testing

@@ -160,6 +160,24 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
 bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component)
 {
   const EdgeIndex edges(triangles);
+  // Per triangle: the ranges of its three edges' entries, read off the sorted index in one
+  // pass (a binary search per side costs more on big meshes). Found again by key, since a
+  // flip below reorders a triangle's sides.
+  using Range = std::pair<EdgeIndex::Iterator, EdgeIndex::Iterator>;
+  std::vector<Range> sides(3 * triangles.size(), Range(edges.End(), edges.End()));
+  edges.ForEachEdge([&](EdgeKey key, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
+    for (auto entry = first; entry != last; ++entry)
+    {
+      const Triangle& tri = triangles[entry->second];
+      for (int i = 0; i < 3; ++i)
+      {
+        if (tri[i] != tri[(i + 1) % 3] && EdgeIndex::Key(tri[i], tri[(i + 1) % 3]) == key)
+        {
+          sides[3 * entry->second + i] = Range(first, last);
+        }
+      }
+    }
+  });
   const std::uint32_t unset = ~0u;
   component.assign(triangles.size(), unset);
   bool orientable = true;
@@ -184,7 +202,17 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
         {
           continue;
         }
-        const auto [first, last] = edges.Incident(a, b);
+        const EdgeKey key = EdgeIndex::Key(a, b);
+        Range range(edges.End(), edges.End());
+        for (int j = 0; j < 3; ++j)
+        {
+          const Range& side = sides[3 * t + j];
+          if (side.first != side.second && side.first->first == key)
+          {
+            range = side;
+          }
+        }
+        const auto [first, last] = range;
         const std::size_t incidentCount = static_cast<std::size_t>(last - first);
         for (auto entry = first; entry != last; ++entry)
         {

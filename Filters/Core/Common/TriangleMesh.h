@@ -85,6 +85,9 @@ public:
     }
   }
 
+  using Iterator = std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator;
+  Iterator End() const { return this->Entries.end(); }
+
   /// The (edge, triangle) pairs of one edge.
   std::pair<std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator,
     std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator>

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <unordered_set>
 
 namespace faithful
@@ -67,10 +68,17 @@ public:
       this->Order[k] = k;
     }
     this->BoxMargin = 1e-9 * scale;
+    this->Centroids.reserve(this->Planes.size());
+    for (const Plane& plane : this->Planes)
+    {
+      this->Centroids.push_back((plane.Vertices[0] + plane.Vertices[1] + plane.Vertices[2]) / 3.0);
+    }
     if (!this->Order.empty())
     {
+      this->Nodes.reserve(2 * this->Order.size() / LeafSize + 2);
       this->Build(0, static_cast<std::uint32_t>(this->Order.size()));
     }
+    this->Centroids = PointList<3>();
   }
 
   /// Calls visit(t) for every triangle t that segment ab may cross.
@@ -207,45 +215,52 @@ private:
     return true;
   }
 
+  /// Median split on the longest axis of the centroids' box; a node's box from its
+  /// children's (leaves: their triangles'), so each level costs one pass over centroids.
   std::int32_t Build(std::uint32_t begin, std::uint32_t end)
   {
     const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
     this->Nodes.emplace_back();
-    Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity());
-    Vec3 high = -low;
-    for (std::uint32_t k = begin; k < end; ++k)
-    {
-      for (const Vec3& v : this->Planes[this->Order[k]].Vertices)
-      {
-        low = low.cwiseMin(v);
-        high = high.cwiseMax(v);
-      }
-    }
-    this->Nodes[id].Low = low - Vec3::Constant(this->BoxMargin);
-    this->Nodes[id].High = high + Vec3::Constant(this->BoxMargin);
     this->Nodes[id].Begin = begin;
     this->Nodes[id].End = end;
+    Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity());
+    Vec3 high = -low;
     if (end - begin <= LeafSize)
     {
+      for (std::uint32_t k = begin; k < end; ++k)
+      {
+        for (const Vec3& v : this->Planes[this->Order[k]].Vertices)
+        {
+          low = low.cwiseMin(v);
+          high = high.cwiseMax(v);
+        }
+      }
+      this->Nodes[id].Low = low - Vec3::Constant(this->BoxMargin);
+      this->Nodes[id].High = high + Vec3::Constant(this->BoxMargin);
       return id;
+    }
+    for (std::uint32_t k = begin; k < end; ++k)
+    {
+      low = low.cwiseMin(this->Centroids[this->Order[k]]);
+      high = high.cwiseMax(this->Centroids[this->Order[k]]);
     }
     int axis = 0;
     (high - low).maxCoeff(&axis);
     const std::uint32_t middle = begin + (end - begin) / 2;
-    auto centroid = [&](std::uint32_t t) {
-      const auto& v = this->Planes[t].Vertices;
-      return v[0][axis] + v[1][axis] + v[2][axis];
-    };
     std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
-      [&](std::uint32_t x, std::uint32_t y) { return centroid(x) < centroid(y); });
+      [&](std::uint32_t x, std::uint32_t y) { return this->Centroids[x][axis] < this->Centroids[y][axis]; });
     const std::int32_t left = this->Build(begin, middle);
     const std::int32_t right = this->Build(middle, end);
-    this->Nodes[id].Left = left;
-    this->Nodes[id].Right = right;
+    Node& node = this->Nodes[id];
+    node.Left = left;
+    node.Right = right;
+    node.Low = this->Nodes[left].Low.cwiseMin(this->Nodes[right].Low);
+    node.High = this->Nodes[left].High.cwiseMax(this->Nodes[right].High);
     return id;
   }
 
   std::vector<Plane> Planes;
+  PointList<3> Centroids; ///< while building
   std::vector<std::uint32_t> Order;
   std::vector<Node> Nodes;
   double BoxMargin = 0.0;
@@ -316,6 +331,9 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
   }
 
   const PointList<3> normals = TriangleNormals(mesh);
+  s.Triangles.reserve(mesh.Triangles.size());
+  s.Normals.reserve(mesh.Triangles.size());
+  s.Labels.reserve(labels.size());
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
     const Triangle& tri = mesh.Triangles[t];
@@ -346,25 +364,39 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
   // diagonal.
   s.Candidates = std::make_unique<SegmentCandidates>(s.Triangles, 2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
 
-  // Normal deviation between non-disjoint facets: all pairs around each vertex.
-  std::vector<std::vector<std::uint32_t>> around(mesh.Points.size());
+  // Normal deviation between non-disjoint facets: all pairs around each vertex (the fans
+  // as one array, offsets per vertex).
+  std::vector<std::uint32_t> offset(mesh.Points.size() + 1, 0);
   for (std::uint32_t t = 0; t < mesh.Triangles.size(); ++t)
   {
     if (normals[t].squaredNorm() > 0.0)
     {
       for (std::uint32_t v : mesh.Triangles[t])
       {
-        around[v].push_back(t);
+        ++offset[v + 1];
+      }
+    }
+  }
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  std::vector<std::uint32_t> fans(offset.back());
+  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (std::uint32_t t = 0; t < mesh.Triangles.size(); ++t)
+  {
+    if (normals[t].squaredNorm() > 0.0)
+    {
+      for (std::uint32_t v : mesh.Triangles[t])
+      {
+        fans[fill[v]++] = t;
       }
     }
   }
   double minCos = 1.0;
-  for (const auto& fan : around)
+  for (std::size_t v = 0; v < mesh.Points.size(); ++v)
   {
-    for (std::size_t i = 0; i < fan.size(); ++i)
-      for (std::size_t j = i + 1; j < fan.size(); ++j)
+    for (std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
+      for (std::uint32_t j = i + 1; j < offset[v + 1]; ++j)
       {
-        minCos = std::min(minCos, normals[fan[i]].dot(normals[fan[j]]));
+        minCos = std::min(minCos, normals[fans[i]].dot(normals[fans[j]]));
       }
   }
   s.Deviation = std::acos(std::clamp(minCos, -1.0, 1.0));
