@@ -31,6 +31,7 @@
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
 #include <CGAL/property_map.h>
+#include <boost/container/small_vector.hpp>
 
 #include <algorithm>
 #include <array>
@@ -191,7 +192,8 @@ public:
       Vec3 Center;
       double SquaredRadius;
     };
-    std::vector<PartBall> Parts;
+    /// Inline for the usual one or two parts: facets are copied and replaced all the time.
+    boost::container::small_vector<PartBall, 2> Parts;
     /// The label of the farthest crossing (0 when unlabeled).
     std::uint32_t FarthestLabel() const
     {
