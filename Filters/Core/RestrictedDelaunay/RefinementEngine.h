@@ -27,6 +27,7 @@
 #include <CGAL/Regular_triangulation_cell_base_3.h>
 #include <CGAL/Regular_triangulation_vertex_base_3.h>
 #include <CGAL/Robust_weighted_circumcenter_filtered_traits_3.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/hilbert_sort.h>
@@ -64,12 +65,20 @@ inline Point ToPoint(const Vec3& p)
 // point fails first: a wrong dual edge gives a wrong surface ball. The robust traits compute
 // a circumcenter exactly when the filtered one cannot be trusted (as CGAL's meshers do).
 
-/// Unweighted: Chew's algorithm. Vertex info is free for the mesher (DelPSC-style labels).
+/// Per cell: bit i set when facet i of the cell was recorded as restricted (from either of
+/// its two cells). Forgetting the facets of the cells an insertion destroys then looks up
+/// only those, not every facet of the hole (most are not restricted).
+struct FacetMarks
+{
+  std::uint8_t Bits = 0;
+};
+
+/// Unweighted: Chew's algorithm.
 struct Delaunay
 {
   using Traits = CGAL::Robust_circumcenter_filtered_traits_3<Kernel>;
   using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Traits>;
-  using Cb = CGAL::Delaunay_triangulation_cell_base_3<Traits>;
+  using Cb = CGAL::Delaunay_triangulation_cell_base_3<Traits, CGAL::Triangulation_cell_base_with_info_3<FacetMarks, Traits>>;
   using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using Triangulation = CGAL::Delaunay_triangulation_3<Traits, Tds>;
   using Site = Point;
@@ -108,8 +117,8 @@ struct Regular
     CGAL::Regular_triangulation_vertex_base_3<Traits>>;
   // Hidden points are discarded: a vertex that a larger ball hides is deleted (the engine
   // reports it, see LastHidden), never revived without its info by a later removal.
-  using Cb = CGAL::Regular_triangulation_cell_base_3<Traits, CGAL::Triangulation_cell_base_3<Traits>,
-    CGAL::Discard_hidden_points>;
+  using Cb = CGAL::Regular_triangulation_cell_base_3<Traits,
+    CGAL::Triangulation_cell_base_with_info_3<FacetMarks, Traits>, CGAL::Discard_hidden_points>;
   using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
   using Triangulation = CGAL::Regular_triangulation_3<Traits, Tds>;
   using Site = Kernel::Weighted_point_3;
@@ -342,13 +351,7 @@ public:
     {
       return VertexHandle();
     }
-    for (const CellHandle& c : this->Conflicts)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        this->Unregister(this->Key(c, i));
-      }
-    }
+    this->UnregisterFacetsOf(this->Conflicts);
     this->Hidden.clear();
     if (Kind::Weighted)
     {
@@ -389,13 +392,7 @@ public:
   {
     this->Conflicts.clear();
     this->Tr.incident_cells(v, std::back_inserter(this->Conflicts));
-    for (const CellHandle& c : this->Conflicts)
-    {
-      for (int i = 0; i < 4; ++i)
-      {
-        this->Unregister(this->Key(c, i));
-      }
-    }
+    this->UnregisterFacetsOf(this->Conflicts);
     std::vector<CellHandle> created;
     this->Tr.remove_and_give_new_cells(v, std::back_inserter(created));
     for (const CellHandle& c : created)
@@ -601,6 +598,21 @@ private:
     return key;
   }
 
+  /// Forgets the restricted facets of cells about to be destroyed.
+  void UnregisterFacetsOf(const std::vector<CellHandle>& cells)
+  {
+    for (const CellHandle& c : cells)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if ((c->info().Bits >> i) & 1)
+        {
+          this->Unregister(this->Key(c, i));
+        }
+      }
+    }
+  }
+
   void Unregister(const FacetKey& key)
   {
     const auto found = this->Restricted.find(key);
@@ -797,6 +809,8 @@ private:
     record.Priority = this->Bad(record);
     record.Stamp = ++this->Clock;
     const auto [entry, inserted] = this->Restricted.insert_or_assign(key, std::move(record));
+    c->info().Bits = static_cast<std::uint8_t>(c->info().Bits | (1u << i));
+    n->info().Bits = static_cast<std::uint8_t>(n->info().Bits | (1u << n->index(c)));
     if (inserted)
     {
       for (const VertexHandle& v : key)
