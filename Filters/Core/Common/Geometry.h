@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -39,6 +40,21 @@ const PointList<D>& EveryKth(const PointList<D>& points, std::size_t limit, Poin
     storage.push_back(points[i]);
   }
   return storage;
+}
+
+/// The split of a k-d tree node: order[begin, end) partitioned at its middle along the
+/// longest side of the box [low, high] by position(id) (a Vec<D>); returns the middle. The
+/// trees over samples and triangles are balanced by it (their stacks are bounded by depth).
+template <int D, class Position>
+std::uint32_t SplitAtMedian(std::vector<std::uint32_t>& order, std::uint32_t begin, std::uint32_t end,
+  const Vec<D>& low, const Vec<D>& high, Position&& position)
+{
+  int axis = 0;
+  (high - low).maxCoeff(&axis);
+  const std::uint32_t middle = begin + (end - begin) / 2;
+  std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+    [&](std::uint32_t a, std::uint32_t b) { return position(a)[axis] < position(b)[axis]; });
+  return middle;
 }
 
 /// The cell of a regular grid of the given spacing that holds p, and a hash for it.

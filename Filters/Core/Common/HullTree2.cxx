@@ -72,10 +72,8 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
   std::vector<Kernel::Point_2> input;
   if (end - begin > this->LeafSize)
   {
-    const int axis = (high - low).x() >= (high - low).y() ? 0 : 1;
-    const std::uint32_t middle = begin + (end - begin) / 2;
-    std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
-      [&](std::uint32_t a, std::uint32_t b) { return this->Points[a][axis] < this->Points[b][axis]; });
+    const std::uint32_t middle = SplitAtMedian<2>(
+      this->Order, begin, end, low, high, [&](std::uint32_t k) -> const Vec2& { return this->Points[k]; });
     left = this->Build(begin, middle);
     right = this->Build(middle, end);
     // The hull of a node is the hull of its children's hulls.

@@ -179,11 +179,8 @@ private:
     {
       return id;
     }
-    int axisOfSplit = 0;
-    (high - low).maxCoeff(&axisOfSplit);
-    const std::uint32_t middle = begin + (end - begin) / 2;
-    std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
-      [&](std::uint32_t a, std::uint32_t b) { return this->Points[a][axisOfSplit] < this->Points[b][axisOfSplit]; });
+    const std::uint32_t middle = SplitAtMedian<3>(
+      this->Order, begin, end, low, high, [&](std::uint32_t k) -> const Vec3& { return this->Points[k]; });
     const std::int32_t left = this->Build(begin, middle);
     const std::int32_t right = this->Build(middle, end);
     this->Nodes[id].Left = left;

@@ -244,11 +244,8 @@ private:
       low = low.cwiseMin(this->Centroids[this->Order[k]]);
       high = high.cwiseMax(this->Centroids[this->Order[k]]);
     }
-    int axis = 0;
-    (high - low).maxCoeff(&axis);
-    const std::uint32_t middle = begin + (end - begin) / 2;
-    std::nth_element(this->Order.begin() + begin, this->Order.begin() + middle, this->Order.begin() + end,
-      [&](std::uint32_t x, std::uint32_t y) { return this->Centroids[x][axis] < this->Centroids[y][axis]; });
+    const std::uint32_t middle = SplitAtMedian<3>(
+      this->Order, begin, end, low, high, [&](std::uint32_t t) -> const Vec3& { return this->Centroids[t]; });
     const std::int32_t left = this->Build(begin, middle);
     const std::int32_t right = this->Build(middle, end);
     Node& node = this->Nodes[id];
