@@ -477,7 +477,12 @@ private:
       // Farthest-point picks, starting from the vertex farthest from the first one.
       std::vector<double> distance(list.size(), std::numeric_limits<double>::infinity());
       std::uint32_t pick = 0;
-      for (int seed = 0; seed < 9; ++seed)
+      // At least 8 seeds, then on until they are 2λ apart (capped): refinement would put
+      // points that close anyway, and starting from a handful of points makes the first
+      // insertions expensive (huge holes, dual edges across the whole model).
+      const double spacing2 = 4.0 * this->Lambda * this->Lambda;
+      const std::size_t cap = std::min<std::size_t>(list.size(), this->Parameters.MaxNumberOfPoints / 4 + 9);
+      for (std::size_t seed = 0; seed < 9 || (seed < cap && distance[pick] > spacing2); ++seed)
       {
         const Vec3 p = this->Mesh.Points[list[pick]];
         if (seed > 0)
