@@ -1,10 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The restricted-Delaunay refinement engine shared by the meshers: its incremental
 // maintenance gives exactly the restricted facets a full rebuild gives (after insertions
-// and after removals), and the weighted engine with zero weights is the unweighted one.
+// and after removals), the weighted engine with zero weights is the unweighted one, and
+// the mesh oracle's filtered segment queries find exactly what CGAL finds on every triangle.
 #include "ImplicitShapes.h"
+#include "Polyhedra.h"
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 #include "RestrictedDelaunay/RefinementEngine.h"
+#include "RestrictedDelaunay/TriangleMeshOracle.h"
+
+#include <CGAL/intersections.h>
 
 #include <gtest/gtest.h>
 
@@ -129,5 +134,103 @@ TEST(RefinementEngine, ZeroWeightsAreUnweighted)
   const MeshTopology topology = AnalyzeTopology(mesh.Mesh.Triangles);
   EXPECT_TRUE(topology.IsClosedManifold());
   EXPECT_EQ(topology.EulerCharacteristic, 0);
+}
+
+namespace
+{
+/// The distinct points of a list (closer than `tolerance`: one point).
+PointList<3> Distinct(const PointList<3>& points, double tolerance)
+{
+  PointList<3> distinct;
+  for (const Vec3& p : points)
+  {
+    if (std::none_of(distinct.begin(), distinct.end(), [&](const Vec3& q) { return (p - q).norm() < tolerance; }))
+    {
+      distinct.push_back(p);
+    }
+  }
+  return distinct;
+}
+} // namespace
+
+// The oracle sends a segment through its own tree and a floating-point filter before
+// CGAL's exact intersection; the filter may only reject what CGAL would. Checked against
+// CGAL on every triangle, with segments chosen to be hard for a filter: through mesh
+// vertices, along edges, in the planes of faces, ending on the surface, and random.
+TEST(TriangleMeshOracle, SegmentCrossingsAreCgals)
+{
+  using K = CGAL::Epick;
+  for (const TriangleMesh& mesh : { test::UnitCube(), test::Cylinder(24, 6) })
+  {
+    const TriangleMeshOracle oracle(mesh);
+    std::vector<K::Triangle_3> triangles;
+    for (const Triangle& t : mesh.Triangles)
+    {
+      const Vec3& a = mesh.Points[t[0]];
+      const Vec3& b = mesh.Points[t[1]];
+      const Vec3& c = mesh.Points[t[2]];
+      triangles.emplace_back(K::Point_3(a.x(), a.y(), a.z()), K::Point_3(b.x(), b.y(), b.z()), K::Point_3(c.x(), c.y(), c.z()));
+    }
+    const Box3 box = oracle.Bounds();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto inBox = [&] { return Vec3(box.Low + Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.High - box.Low)); };
+    auto vertex = [&] { return mesh.Points[rng() % mesh.Points.size()]; };
+    std::size_t crossing = 0;
+    for (int k = 0; k < 3000; ++k)
+    {
+      Vec3 a, b;
+      switch (k % 5)
+      {
+        case 0: a = inBox(); b = inBox(); break;                           // random
+        case 1: a = inBox(); b = vertex(); break;                          // ends on a vertex
+        case 2: { const Vec3 v = vertex(); a = inBox(); b = 2.0 * v - a; break; } // through a vertex
+        case 3: a = vertex(); b = vertex(); break;                         // along an edge or a face
+        default:
+        {
+          // In the plane of a triangle, crossing its edges.
+          const Triangle& t = mesh.Triangles[rng() % mesh.Triangles.size()];
+          const Vec3 p = mesh.Points[t[0]], u = mesh.Points[t[1]] - p, v = mesh.Points[t[2]] - p;
+          a = p + (2.0 * unit(rng) - 0.5) * u + (2.0 * unit(rng) - 0.5) * v;
+          b = p + (2.0 * unit(rng) - 0.5) * u + (2.0 * unit(rng) - 0.5) * v;
+        }
+      }
+      if (!((b - a).norm() > 0.0))
+      {
+        continue;
+      }
+      PointList<3> found;
+      oracle.Intersect(a, b, found);
+      PointList<3> expected;
+      const K::Segment_3 segment(K::Point_3(a.x(), a.y(), a.z()), K::Point_3(b.x(), b.y(), b.z()));
+      for (const K::Triangle_3& t : triangles)
+      {
+        const auto hit = CGAL::intersection(segment, t);
+        if (!hit)
+        {
+          continue;
+        }
+        if (const K::Point_3* p = boost::get<K::Point_3>(&*hit))
+        {
+          expected.emplace_back(p->x(), p->y(), p->z());
+        }
+        else if (const K::Segment_3* s = boost::get<K::Segment_3>(&*hit))
+        {
+          const K::Point_3 m = CGAL::midpoint(s->source(), s->target());
+          expected.emplace_back(m.x(), m.y(), m.z());
+        }
+      }
+      const PointList<3> want = Distinct(expected, 1e-9);
+      const PointList<3> got = Distinct(found, 1e-9);
+      crossing += want.empty() ? 0 : 1;
+      ASSERT_EQ(got.size(), want.size()) << "segment " << k << " (kind " << k % 5 << ")";
+      for (const Vec3& p : want)
+      {
+        EXPECT_TRUE(std::any_of(got.begin(), got.end(), [&](const Vec3& q) { return (p - q).norm() < 1e-9; }))
+          << "segment " << k << ": a crossing CGAL finds is missing";
+      }
+    }
+    EXPECT_GT(crossing, 1000u); // the segments do exercise the filter
+  }
 }
 } // namespace faithful
