@@ -2,7 +2,9 @@
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace faithful
@@ -161,31 +163,43 @@ SurfaceSample ImplicitSurfaceOracle::SampleGrid(
     return Vec3(this->Region.Low.x() + i * step.x(), this->Region.Low.y() + j * step.y(),
       this->Region.Low.z() + k * step.z());
   };
-  std::vector<double> values(nodes[0] * nodes[1] * nodes[2]);
-  auto index = [&](std::size_t i, std::size_t j, std::size_t k) {
-    return (k * nodes[1] + j) * nodes[0] + i;
-  };
+  // Two z-slices of values at a time, not the whole grid: the same values and crossings in
+  // the same order, without touching megabytes of fresh memory (a first-touch page fault
+  // costs ~10 µs on a virtual machine).
+  const std::size_t slice = nodes[0] * nodes[1];
+  std::array<std::vector<double>, 2> slices{ std::vector<double>(slice), std::vector<double>(slice) };
   double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (std::size_t k = 0; k < nodes[2]; ++k)
+  auto evaluate = [&](std::size_t k, std::vector<double>& values) {
     for (std::size_t j = 0; j < nodes[1]; ++j)
       for (std::size_t i = 0; i < nodes[0]; ++i)
       {
         const double v = this->Value(node(i, j, k));
-        values[index(i, j, k)] = v;
+        values[j * nodes[0] + i] = v;
         low = std::min(low, v);
         high = std::max(high, v);
       }
+  };
 
   SurfaceSample sample;
-  double gradientBound = 0.0;
+  // Largest |difference| per axis; divided by the step once (division is monotone, so
+  // this is the largest difference quotient to the last bit).
+  std::array<double, 3> largestDifference = { 0.0, 0.0, 0.0 };
   bool cutsBounds = false;
   const std::array<std::size_t, 3> last = { nodes[0] - 1, nodes[1] - 1, nodes[2] - 1 };
+  evaluate(0, slices[0]);
   for (std::size_t k = 0; k < nodes[2]; ++k)
+  {
+    const std::vector<double>& here = slices[k & 1];
+    std::vector<double>& above = slices[(k + 1) & 1];
+    if (k < last[2])
+    {
+      evaluate(k + 1, above);
+    }
     for (std::size_t j = 0; j < nodes[1]; ++j)
       for (std::size_t i = 0; i < nodes[0]; ++i)
       {
         const std::array<std::size_t, 3> at = { i, j, k };
-        const double v = values[index(i, j, k)];
+        const double v = here[j * nodes[0] + i];
         for (int axis = 0; axis < 3; ++axis)
         {
           if (at[axis] == last[axis])
@@ -194,8 +208,8 @@ SurfaceSample ImplicitSurfaceOracle::SampleGrid(
           }
           std::array<std::size_t, 3> next = at;
           ++next[axis];
-          const double w = values[index(next[0], next[1], next[2])];
-          gradientBound = std::max(gradientBound, std::abs(w - v) / step[axis]);
+          const double w = axis == 2 ? above[j * nodes[0] + i] : here[next[1] * nodes[0] + next[0]];
+          largestDifference[axis] = std::max(largestDifference[axis], std::abs(w - v));
           if (Inside(v) == Inside(w))
           {
             continue;
@@ -213,9 +227,15 @@ SurfaceSample ImplicitSurfaceOracle::SampleGrid(
           sample.Normals.push_back(this->OutwardNormal(p));
         }
       }
+  }
+  double gradientBound = 0.0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    gradientBound = std::max(gradientBound, largestDifference[axis] / step[axis]);
+  }
   if (survey)
   {
-    survey->GridPoints = values.size();
+    survey->GridPoints = slice * nodes[2];
     survey->Crossings = sample.Points.size();
     survey->CutsBounds = cutsBounds;
     survey->GradientBound = gradientBound;
