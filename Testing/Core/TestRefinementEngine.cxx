@@ -2,13 +2,17 @@
 // The restricted-Delaunay refinement engine shared by the meshers: its incremental
 // maintenance gives exactly the restricted facets a full rebuild gives (after insertions
 // and after removals), the weighted engine with zero weights is the unweighted one, and
-// the mesh oracle's filtered segment queries find exactly what CGAL finds on every triangle.
+// the mesh oracle's filtered segment queries find exactly what CGAL finds on every triangle,
+// and its nearest-triangle queries give CGAL's AABB-tree distances.
 #include "ImplicitShapes.h"
 #include "Polyhedra.h"
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 #include "RestrictedDelaunay/RefinementEngine.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/intersections.h>
 
 #include <gtest/gtest.h>
@@ -231,6 +235,45 @@ TEST(TriangleMeshOracle, SegmentCrossingsAreCgals)
       }
     }
     EXPECT_GT(crossing, 1000u); // the segments do exercise the filter
+  }
+}
+
+TEST(TriangleMeshOracle, DistancesAreCgals)
+{
+  using K = CGAL::Epick;
+  using Iterator = std::vector<K::Triangle_3>::const_iterator;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator>>>;
+  for (const TriangleMesh& mesh : { test::UnitCube(), test::Cylinder(24, 6) })
+  {
+    const TriangleMeshOracle oracle(mesh);
+    std::vector<K::Triangle_3> triangles;
+    for (const Triangle& t : mesh.Triangles)
+    {
+      const Vec3& a = mesh.Points[t[0]];
+      const Vec3& b = mesh.Points[t[1]];
+      const Vec3& c = mesh.Points[t[2]];
+      triangles.emplace_back(K::Point_3(a.x(), a.y(), a.z()), K::Point_3(b.x(), b.y(), b.z()), K::Point_3(c.x(), c.y(), c.z()));
+    }
+    const Tree tree(triangles.begin(), triangles.end());
+    const Box3 box = oracle.Bounds();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> unit(-0.5, 1.5);
+    for (int k = 0; k < 3000; ++k)
+    {
+      // In and around the bounds; every third point on a vertex, edge or face.
+      Vec3 p = box.Low + Vec3(unit(rng), unit(rng), unit(rng)).cwiseProduct(box.High - box.Low);
+      if (k % 3 == 0)
+      {
+        const Triangle& t = mesh.Triangles[rng() % mesh.Triangles.size()];
+        const double u = std::abs(unit(rng)) / 1.5, v = (1.0 - u) * std::abs(unit(rng)) / 1.5;
+        p = mesh.Points[t[0]] + u * (mesh.Points[t[1]] - mesh.Points[t[0]]) + v * (mesh.Points[t[2]] - mesh.Points[t[0]]);
+      }
+      const double expected = tree.squared_distance(K::Point_3(p.x(), p.y(), p.z()));
+      EXPECT_NEAR(oracle.SquaredDistance(p), expected, 1e-12 * (1.0 + expected)) << "point " << k;
+      // The normal is the normal of a nearest triangle.
+      const Vec3 n = oracle.OutwardNormal(p);
+      EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+    }
   }
 }
 } // namespace faithful

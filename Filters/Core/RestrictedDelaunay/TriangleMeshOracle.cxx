@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <boost/container/small_vector.hpp>
 
@@ -19,9 +16,6 @@ namespace
 {
 using K = CGAL::Epick;
 using CgalTriangle = K::Triangle_3;
-using TriangleIterator = std::vector<CgalTriangle>::const_iterator;
-using Primitive = CGAL::AABB_triangle_primitive<K, TriangleIterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 K::Point_3 ToCgal(const Vec3& p)
 {
@@ -32,17 +26,19 @@ Vec3 FromCgal(const K::Point_3& p)
   return Vec3(p.x(), p.y(), p.z());
 }
 
-/// Which triangles a segment can cross: a bounding-volume tree (boxes enlarged a little,
-/// so rounding never loses a triangle) and, per triangle, a floating-point test that only
+/// A bounding-volume tree over the triangles (boxes enlarged a little, so rounding never
+/// loses a triangle) that answers two questions. The nearest triangle of a point (for
+/// distances and normals). Which triangles a segment can cross: per triangle, a
+/// floating-point test that only
 /// rejects what is certainly missed: both ends on one side of its plane by more than the
 /// plane's error bound, or the crossing of the plane outside an edge by more than the
 /// crossing's error bound. What survives goes to CGAL's exact intersection, so the answer is
 /// CGAL's; the filter spares its predicates on the many large triangles of a CAD model
 /// whose boxes a dual edge passes through.
-class SegmentCandidates
+class TriangleTree
 {
 public:
-  SegmentCandidates(const std::vector<CgalTriangle>& triangles, double scale)
+  TriangleTree(const std::vector<CgalTriangle>& triangles, double scale)
   {
     constexpr double eps = std::numeric_limits<double>::epsilon();
     this->Planes.reserve(triangles.size());
@@ -124,6 +120,48 @@ public:
     }
   }
 
+  /// The triangle nearest to p and the squared distance to it (the first found among
+  /// equally near ones).
+  std::pair<double, std::uint32_t> Nearest(const Vec3& p) const
+  {
+    std::pair<double, std::uint32_t> best(std::numeric_limits<double>::infinity(), 0u);
+    if (this->Nodes.empty())
+    {
+      return best;
+    }
+    std::array<std::uint32_t, 128> stack;
+    std::size_t size = 0;
+    stack[size++] = 0u;
+    while (size > 0)
+    {
+      const Node& node = this->Nodes[stack[--size]];
+      if (BoxDistance2(node, p) >= best.first)
+      {
+        continue;
+      }
+      if (node.Left >= 0)
+      {
+        const Node& left = this->Nodes[node.Left];
+        const Node& right = this->Nodes[node.Right];
+        // Nearer child on top: searched first, so the farther one is mostly pruned.
+        const bool leftNearer = BoxDistance2(left, p) <= BoxDistance2(right, p);
+        stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Right : node.Left);
+        stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Left : node.Right);
+        continue;
+      }
+      for (std::uint32_t k = node.Begin; k < node.End; ++k)
+      {
+        const auto& v = this->Planes[this->Order[k]].Vertices;
+        const double d = (ClosestOnTriangle(p, v[0], v[1], v[2]) - p).squaredNorm();
+        if (d < best.first)
+        {
+          best = { d, this->Order[k] };
+        }
+      }
+    }
+    return best;
+  }
+
 private:
   struct Plane
   {
@@ -184,6 +222,52 @@ private:
     Vec3 Inverse;
     std::array<bool, 3> Flat;
   };
+
+  static double BoxDistance2(const Node& node, const Vec3& p)
+  {
+    return (node.Low - p).cwiseMax(p - node.High).cwiseMax(0.0).squaredNorm();
+  }
+
+  /// The point of triangle abc nearest to p, by the Voronoi regions of its vertices, edges
+  /// and face (Ericson, Real-Time Collision Detection, 5.1.5).
+  static Vec3 ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+  {
+    const Vec3 ab = b - a, ac = c - a, ap = p - a;
+    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+    if (d1 <= 0.0 && d2 <= 0.0)
+    {
+      return a;
+    }
+    const Vec3 bp = p - b;
+    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+    if (d3 >= 0.0 && d4 <= d3)
+    {
+      return b;
+    }
+    const double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+    {
+      return a + (d1 / (d1 - d3)) * ab;
+    }
+    const Vec3 cp = p - c;
+    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+    if (d6 >= 0.0 && d5 <= d6)
+    {
+      return c;
+    }
+    const double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+    {
+      return a + (d2 / (d2 - d6)) * ac;
+    }
+    const double va = d3 * d6 - d5 * d4;
+    if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+    {
+      return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    }
+    const double denominator = 1.0 / (va + vb + vc);
+    return a + ab * (vb * denominator) + ac * (vc * denominator);
+  }
 
   static bool MayCross(const Plane& plane, const Vec3& a, const Vec3& b, const Vec3& d)
   {
@@ -269,8 +353,7 @@ struct TriangleMeshOracle::Internals
   std::vector<CgalTriangle> Triangles; ///< non-degenerate ones, oriented
   std::vector<Vec3> Normals;           ///< per entry of Triangles
   std::vector<std::uint32_t> Labels;   ///< per entry of Triangles (empty: none given)
-  Tree AabbTree;
-  std::unique_ptr<SegmentCandidates> Candidates;
+  std::unique_ptr<TriangleTree> Tree;
   Box3 Box;
   double Deviation = 0.0;
   double TotalArea = 0.0;
@@ -355,11 +438,9 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
   {
     throw InputError{ "every triangle of the input mesh is degenerate" };
   }
-  // Distance queries (OutwardNormal, SquaredDistance) build CGAL's search tree on first use.
-  s.AabbTree.rebuild(s.Triangles.begin(), s.Triangles.end());
-  // Dual edges are clipped to Bounds(): no query point is farther from a triangle than its
-  // diagonal.
-  s.Candidates = std::make_unique<SegmentCandidates>(s.Triangles, 2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
+  // Dual edges are clipped to Bounds(): no segment end is farther from a triangle than its
+  // diagonal (the scale of the filter's error bounds).
+  s.Tree = std::make_unique<TriangleTree>(s.Triangles, 2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
 
   // Normal deviation between non-disjoint facets: all pairs around each vertex (the fans
   // as one array, offsets per vertex).
@@ -421,7 +502,7 @@ Box3 TriangleMeshOracle::Bounds() const
 
 double TriangleMeshOracle::SquaredDistance(const Vec3& p) const
 {
-  return this->Self->AabbTree.squared_distance(ToCgal(p));
+  return this->Self->Tree->Nearest(p).first;
 }
 
 void TriangleMeshOracle::Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const
@@ -443,7 +524,7 @@ void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vec
   boost::container::small_vector<std::pair<Vec3, std::uint32_t>, 8> labeled;
   const bool hasLabels = !this->Self->Labels.empty();
   const std::vector<CgalTriangle>& triangles = this->Self->Triangles;
-  this->Self->Candidates->ForEach(a, b, [&](std::uint32_t t) {
+  this->Self->Tree->ForEach(a, b, [&](std::uint32_t t) {
     const auto intersection = CGAL::intersection(segment, triangles[t]);
     if (!intersection)
     {
@@ -487,9 +568,7 @@ void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vec
 
 Vec3 TriangleMeshOracle::OutwardNormal(const Vec3& p) const
 {
-  const auto closest = this->Self->AabbTree.closest_point_and_primitive(ToCgal(p));
-  const std::size_t t = static_cast<std::size_t>(closest.second - this->Self->Triangles.cbegin());
-  return this->Self->Normals[t];
+  return this->Self->Normals[this->Self->Tree->Nearest(p).second];
 }
 
 SurfaceSample TriangleMeshOracle::Sample(double spacing) const

@@ -2,7 +2,7 @@
 // Surface oracle for a closed triangle mesh: dual edges are intersected with the triangles
 // that a bounding-volume tree and a conservative floating-point filter leave, by CGAL's
 // exact segment/triangle predicates (the crossing point itself is a floating-point
-// construction); distances and normals come from a CGAL AABB tree. The mesh is oriented consistently on construction and
+// construction); distances and normals come from the same tree (nearest triangle). The mesh is oriented consistently on construction and
 // each component turned to bound a positive volume, so OutwardNormal is meaningful.
 #pragma once
 
