@@ -142,6 +142,21 @@ TEST(RefinementEngine, ZeroWeightsAreUnweighted)
 
 namespace
 {
+std::vector<CGAL::Epick::Triangle_3> CgalTriangles(const TriangleMesh& mesh)
+{
+  using K = CGAL::Epick;
+  std::vector<K::Triangle_3> triangles;
+  auto point = [&](std::uint32_t v) {
+    const Vec3& p = mesh.Points[v];
+    return K::Point_3(p.x(), p.y(), p.z());
+  };
+  for (const Triangle& t : mesh.Triangles)
+  {
+    triangles.emplace_back(point(t[0]), point(t[1]), point(t[2]));
+  }
+  return triangles;
+}
+
 /// The distinct points of a list (closer than `tolerance`: one point).
 PointList<3> Distinct(const PointList<3>& points, double tolerance)
 {
@@ -167,14 +182,7 @@ TEST(TriangleMeshOracle, SegmentCrossingsAreCgals)
   for (const TriangleMesh& mesh : { test::UnitCube(), test::Cylinder(24, 6) })
   {
     const TriangleMeshOracle oracle(mesh);
-    std::vector<K::Triangle_3> triangles;
-    for (const Triangle& t : mesh.Triangles)
-    {
-      const Vec3& a = mesh.Points[t[0]];
-      const Vec3& b = mesh.Points[t[1]];
-      const Vec3& c = mesh.Points[t[2]];
-      triangles.emplace_back(K::Point_3(a.x(), a.y(), a.z()), K::Point_3(b.x(), b.y(), b.z()), K::Point_3(c.x(), c.y(), c.z()));
-    }
+    const std::vector<K::Triangle_3> triangles = CgalTriangles(mesh);
     const Box3 box = oracle.Bounds();
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -246,14 +254,7 @@ TEST(TriangleMeshOracle, DistancesAreCgals)
   for (const TriangleMesh& mesh : { test::UnitCube(), test::Cylinder(24, 6) })
   {
     const TriangleMeshOracle oracle(mesh);
-    std::vector<K::Triangle_3> triangles;
-    for (const Triangle& t : mesh.Triangles)
-    {
-      const Vec3& a = mesh.Points[t[0]];
-      const Vec3& b = mesh.Points[t[1]];
-      const Vec3& c = mesh.Points[t[2]];
-      triangles.emplace_back(K::Point_3(a.x(), a.y(), a.z()), K::Point_3(b.x(), b.y(), b.z()), K::Point_3(c.x(), c.y(), c.z()));
-    }
+    const std::vector<K::Triangle_3> triangles = CgalTriangles(mesh);
     const Tree tree(triangles.begin(), triangles.end());
     const Box3 box = oracle.Bounds();
     std::mt19937 rng(11);
