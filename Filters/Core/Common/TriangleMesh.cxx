@@ -288,11 +288,17 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
     const Vec3& p = mesh.Points[v];
     return K::Point_3(p.x(), p.y(), p.z());
   };
+  // Degenerate triangles are reported by the topology, not here: they get no box (once per
+  // triangle, not once per candidate pair).
   std::vector<Box> boxes;
   boxes.reserve(mesh.Triangles.size());
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
     const Triangle& tri = mesh.Triangles[t];
+    if (K::Triangle_3(point(tri[0]), point(tri[1]), point(tri[2])).is_degenerate())
+    {
+      continue;
+    }
     const CGAL::Bbox_3 box = point(tri[0]).bbox() + point(tri[1]).bbox() + point(tri[2]).bbox();
     boxes.emplace_back(box, t);
   }
@@ -316,10 +322,6 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
     const K::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2]));
     const K::Triangle_3 tb(point(b[0]), point(b[1]), point(b[2]));
     bool intersects = false;
-    if (ta.is_degenerate() || tb.is_degenerate())
-    {
-      return; // degenerate triangles are reported by the topology, not here
-    }
     if (shared == 0)
     {
       intersects = CGAL::do_intersect(ta, tb);
