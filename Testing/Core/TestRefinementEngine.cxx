@@ -271,9 +271,19 @@ TEST(TriangleMeshOracle, DistancesAreCgals)
       }
       const double expected = tree.squared_distance(K::Point_3(p.x(), p.y(), p.z()));
       EXPECT_NEAR(oracle.SquaredDistance(p), expected, 1e-12 * (1.0 + expected)) << "point " << k;
-      // The normal is the normal of a nearest triangle.
+      // The normal is the normal (up to orientation) of a nearest triangle.
       const Vec3 n = oracle.OutwardNormal(p);
-      EXPECT_NEAR(n.norm(), 1.0, 1e-12);
+      const K::Point_3 q(p.x(), p.y(), p.z());
+      bool ofNearest = false;
+      for (const K::Triangle_3& t : triangles)
+      {
+        const K::Vector_3 normal = t.supporting_plane().orthogonal_vector();
+        const Vec3 m = Vec3(normal.x(), normal.y(), normal.z()).normalized();
+        ofNearest = ofNearest ||
+          (std::abs(CGAL::squared_distance(q, t) - expected) <= 1e-12 * (1.0 + expected) &&
+            std::abs(std::abs(m.dot(n)) - 1.0) < 1e-9);
+      }
+      EXPECT_TRUE(ofNearest) << "point " << k << ": the normal is not that of a nearest triangle";
     }
   }
 }

@@ -42,6 +42,13 @@ const PointList<D>& EveryKth(const PointList<D>& points, std::size_t limit, Poin
   return storage;
 }
 
+/// Squared distance from p to the axis-aligned box [low, high] (0 inside).
+template <int D>
+double SquaredDistanceToBox(const Vec<D>& p, const Vec<D>& low, const Vec<D>& high)
+{
+  return (low - p).cwiseMax(p - high).cwiseMax(0.0).squaredNorm();
+}
+
 /// The split of a k-d tree node: order[begin, end) partitioned at its middle along the
 /// longest side of the box [low, high] by position(id) (a Vec<D>); returns the middle. The
 /// trees over samples and triangles are balanced by it (their stacks are bounded by depth).

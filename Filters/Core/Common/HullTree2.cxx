@@ -18,13 +18,6 @@ namespace
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 /// Squared distance from c to the box (0 inside).
-inline double BoxDistance2(const Vec2& c, const Vec2& low, const Vec2& high)
-{
-  const double dx = std::max({ low.x() - c.x(), c.x() - high.x(), 0.0 });
-  const double dy = std::max({ low.y() - c.y(), c.y() - high.y(), 0.0 });
-  return dx * dx + dy * dy;
-}
-
 /// Squared distance from c to the farthest box corner.
 inline double BoxFarthest2(const Vec2& c, const Vec2& low, const Vec2& high)
 {
@@ -131,7 +124,7 @@ void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& co
   while (top > 0)
   {
     const Node& node = this->Nodes[stack[--top]];
-    if (BoxDistance2(c, node.Low, node.High) > r2)
+    if (SquaredDistanceToBox<2>(c, node.Low, node.High) > r2)
     {
       continue;
     }

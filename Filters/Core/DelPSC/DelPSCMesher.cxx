@@ -317,10 +317,7 @@ private:
       {
         ++this->Result.InitialBalls;
         sites.push_back(rdt::Regular::MakeSite(balls[b].Center, balls[b].Radius * balls[b].Radius));
-        VertexLabel& label = labels.emplace_back();
-        label.Dimension = balls[b].Corner >= 0 ? 0 : 1;
-        label.Face = balls[b].Corner >= 0 ? static_cast<std::uint32_t>(balls[b].Corner) : balls[b].Curve;
-        label.Ball = b;
+        labels.push_back(this->BallLabel(b));
       }
     }
     for (const auto& [patch, seed] : this->Seeds())
@@ -344,15 +341,7 @@ private:
         }
         continue;
       }
-      const std::uint32_t id = v->info();
-      if (id >= this->Labels.size())
-      {
-        this->Labels.resize(id + 1);
-        this->Handles.resize(id + 1);
-      }
-      this->Labels[id] = labels[k];
-      this->Handles[id] = v;
-      this->Dirty.insert(id);
+      this->Register(v, labels[k]);
       if (labels[k].Ball != NoBall)
       {
         this->BallVertex[labels[k].Ball] = v;
@@ -379,12 +368,19 @@ private:
     }
     this->HiddenBalls.erase(b);
     this->BallVertex[b] = v;
+    this->Register(v, this->BallLabel(b));
+    return true;
+  }
+
+  /// A protecting ball's vertex lies on its corner (0-face) or its curve (1-face).
+  VertexLabel BallLabel(std::uint32_t b) const
+  {
+    const ProtectingBall& ball = this->Protection.Balls()[b];
     VertexLabel label;
     label.Dimension = ball.Corner >= 0 ? 0 : 1;
     label.Face = ball.Corner >= 0 ? static_cast<std::uint32_t>(ball.Corner) : ball.Curve;
     label.Ball = b;
-    this->Register(v, label);
-    return true;
+    return label;
   }
 
   bool InsertSurfacePoint(const Vec3& x, std::uint32_t patch, Engine::CellHandle hint)

@@ -92,7 +92,7 @@ public:
     while (size > 0)
     {
       const Node& node = this->Nodes[stack[--size]];
-      if (SquaredDistance(node, p) >= squared || Within(node, normal, cosTheta, sinTheta))
+      if (SquaredDistanceToBox<3>(p, node.Low, node.High) >= squared || Within(node, normal, cosTheta, sinTheta))
       {
         continue;
       }
@@ -110,7 +110,8 @@ public:
         continue;
       }
       // Nearer child last: searched first.
-      const bool leftNearer = SquaredDistance(this->Nodes[node.Left], p) <= SquaredDistance(this->Nodes[node.Right], p);
+      const bool leftNearer = SquaredDistanceToBox<3>(p, this->Nodes[node.Left].Low, this->Nodes[node.Left].High) <=
+        SquaredDistanceToBox<3>(p, this->Nodes[node.Right].Low, this->Nodes[node.Right].High);
       stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Right : node.Left);
       stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Left : node.Right);
     }
@@ -127,11 +128,6 @@ private:
     std::uint32_t Begin, End;
     std::int32_t Left = -1, Right = -1;
   };
-
-  static double SquaredDistance(const Node& node, const Vec3& p)
-  {
-    return (node.Low - p).cwiseMax(p - node.High).cwiseMax(0.0).squaredNorm();
-  }
 
   /// Every normal of the node within θ of n: angle(n, axis) + spread <= θ, that is
   /// n·axis >= cos(θ - spread) (only when spread <= θ).

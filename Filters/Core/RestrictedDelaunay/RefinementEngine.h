@@ -266,6 +266,7 @@ public:
     {
       return false;
     }
+    this->Hidden.clear(); // the handles tell which sites are not vertices
     // Sorted through their bare points, which serves weighted sites too.
     std::vector<Point> bare;
     bare.reserve(sites.size());
@@ -851,7 +852,6 @@ private:
   std::vector<CellHandle> Star;
   std::vector<Vec3> Hits;
   std::vector<std::uint32_t> HitLabels;
-  std::vector<Facet> Incident;
   std::vector<VertexHandle> OnBoundary;
   std::vector<std::uint32_t> Hidden;
   bool Labeled = false;

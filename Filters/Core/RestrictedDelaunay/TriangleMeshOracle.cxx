@@ -27,12 +27,11 @@ Vec3 FromCgal(const K::Point_3& p)
 }
 
 /// A bounding-volume tree over the triangles (boxes enlarged a little, so rounding never
-/// loses a triangle) that answers two questions. The nearest triangle of a point (for
-/// distances and normals). Which triangles a segment can cross: per triangle, a
-/// floating-point test that only
-/// rejects what is certainly missed: both ends on one side of its plane by more than the
-/// plane's error bound, or the crossing of the plane outside an edge by more than the
-/// crossing's error bound. What survives goes to CGAL's exact intersection, so the answer is
+/// loses a triangle) that answers two questions: the nearest triangle of a point (distances
+/// and normals), and which triangles a segment can cross. For the latter a floating-point
+/// test per triangle rejects only what is certainly missed: both ends on one side of its
+/// plane by more than the plane's error bound, or the crossing of the plane outside an edge
+/// by more than the crossing's error bound. What survives goes to CGAL's exact intersection, so the answer is
 /// CGAL's; the filter spares its predicates on the many large triangles of a CAD model
 /// whose boxes a dual edge passes through.
 class TriangleTree
@@ -64,17 +63,17 @@ public:
       this->Order[k] = k;
     }
     this->BoxMargin = 1e-9 * scale;
-    this->Centroids.reserve(this->Planes.size());
+    PointList<3> centroids;
+    centroids.reserve(this->Planes.size());
     for (const Plane& plane : this->Planes)
     {
-      this->Centroids.push_back((plane.Vertices[0] + plane.Vertices[1] + plane.Vertices[2]) / 3.0);
+      centroids.push_back((plane.Vertices[0] + plane.Vertices[1] + plane.Vertices[2]) / 3.0);
     }
     if (!this->Order.empty())
     {
       this->Nodes.reserve(2 * this->Order.size() / LeafSize + 2);
-      this->Build(0, static_cast<std::uint32_t>(this->Order.size()));
+      this->Build(centroids, 0, static_cast<std::uint32_t>(this->Order.size()));
     }
-    this->Centroids = PointList<3>();
   }
 
   /// Calls visit(t) for every triangle t that segment ab may cross.
@@ -135,7 +134,7 @@ public:
     while (size > 0)
     {
       const Node& node = this->Nodes[stack[--size]];
-      if (BoxDistance2(node, p) >= best.first)
+      if (SquaredDistanceToBox<3>(p, node.Low, node.High) >= best.first)
       {
         continue;
       }
@@ -144,7 +143,8 @@ public:
         const Node& left = this->Nodes[node.Left];
         const Node& right = this->Nodes[node.Right];
         // Nearer child on top: searched first, so the farther one is mostly pruned.
-        const bool leftNearer = BoxDistance2(left, p) <= BoxDistance2(right, p);
+        const bool leftNearer = SquaredDistanceToBox<3>(p, left.Low, left.High) <=
+          SquaredDistanceToBox<3>(p, right.Low, right.High);
         stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Right : node.Left);
         stack[size++] = static_cast<std::uint32_t>(leftNearer ? node.Left : node.Right);
         continue;
@@ -223,11 +223,6 @@ private:
     std::array<bool, 3> Flat;
   };
 
-  static double BoxDistance2(const Node& node, const Vec3& p)
-  {
-    return (node.Low - p).cwiseMax(p - node.High).cwiseMax(0.0).squaredNorm();
-  }
-
   /// The point of triangle abc nearest to p, by the Voronoi regions of its vertices, edges
   /// and face (Ericson, Real-Time Collision Detection, 5.1.5).
   static Vec3 ClosestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
@@ -301,7 +296,7 @@ private:
 
   /// Median split on the longest axis of the centroids' box; a node's box from its
   /// children's (leaves: their triangles'), so each level costs one pass over centroids.
-  std::int32_t Build(std::uint32_t begin, std::uint32_t end)
+  std::int32_t Build(const PointList<3>& centroids, std::uint32_t begin, std::uint32_t end)
   {
     const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
     this->Nodes.emplace_back();
@@ -325,13 +320,13 @@ private:
     }
     for (std::uint32_t k = begin; k < end; ++k)
     {
-      low = low.cwiseMin(this->Centroids[this->Order[k]]);
-      high = high.cwiseMax(this->Centroids[this->Order[k]]);
+      low = low.cwiseMin(centroids[this->Order[k]]);
+      high = high.cwiseMax(centroids[this->Order[k]]);
     }
     const std::uint32_t middle = SplitAtMedian<3>(
-      this->Order, begin, end, low, high, [&](std::uint32_t t) -> const Vec3& { return this->Centroids[t]; });
-    const std::int32_t left = this->Build(begin, middle);
-    const std::int32_t right = this->Build(middle, end);
+      this->Order, begin, end, low, high, [&](std::uint32_t t) -> const Vec3& { return centroids[t]; });
+    const std::int32_t left = this->Build(centroids, begin, middle);
+    const std::int32_t right = this->Build(centroids, middle, end);
     Node& node = this->Nodes[id];
     node.Left = left;
     node.Right = right;
@@ -341,7 +336,6 @@ private:
   }
 
   std::vector<Plane> Planes;
-  PointList<3> Centroids; ///< while building
   std::vector<std::uint32_t> Order;
   std::vector<Node> Nodes;
   double BoxMargin = 0.0;
