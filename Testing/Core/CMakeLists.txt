@@ -6,6 +6,7 @@ add_executable(FaithfulCoreTests
   TestCurveReconstruction.cxx
   TestChewMesher.cxx
   TestRefinementEngine.cxx
+  TestTriangleMesh.cxx
   TestPiecewiseSmoothComplex.cxx
   TestDelPSC.cxx
   TestSurfaceReconstruction.cxx)

@@ -4,9 +4,9 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
+#include <boost/container/small_vector.hpp>
 
 #include <algorithm>
-#include <map>
 #include <numeric>
 #include <unordered_map>
 
@@ -107,46 +107,72 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
 
   // A vertex is manifold when its triangles form one fan: the link edges (opposite the
   // vertex) are connected. Count link components per vertex with a union-find on triangles.
-  std::vector<std::vector<std::uint32_t>> vertexTriangles(used.size());
-  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  // Fans as one array (vertex -> its triangles), links on the stack: a map and vectors per
+  // vertex cost more than the rest of this function.
+  std::vector<std::uint32_t> fanStart(used.size() + 1, 0u);
+  for (const Triangle& t : triangles)
   {
-    for (std::uint32_t v : triangles[t])
+    for (std::uint32_t v : t)
     {
-      vertexTriangles[v].push_back(t);
+      ++fanStart[v + 1];
     }
   }
-  for (std::uint32_t v = 0; v < vertexTriangles.size(); ++v)
+  std::partial_sum(fanStart.begin(), fanStart.end(), fanStart.begin());
+  std::vector<std::uint32_t> fans(fanStart.back());
   {
-    const auto& fan = vertexTriangles[v];
-    if (fan.size() < 2)
+    std::vector<std::uint32_t> next(fanStart.begin(), fanStart.end() - 1);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
+      for (std::uint32_t v : triangles[t])
+      {
+        fans[next[v]++] = t;
+      }
+    }
+  }
+  boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 32> byNeighbour;
+  boost::container::small_vector<std::uint32_t, 16> parent;
+  for (std::uint32_t v = 0; v + 1 < fanStart.size(); ++v)
+  {
+    const std::uint32_t begin = fanStart[v], size = fanStart[v + 1] - begin;
+    if (size < 2)
     {
       continue;
     }
-    std::map<std::uint32_t, std::vector<std::size_t>> byNeighbour;
-    for (std::size_t i = 0; i < fan.size(); ++i)
+    // (link vertex, fan position); triangles of the fan that share a link vertex are joined.
+    byNeighbour.clear();
+    for (std::uint32_t i = 0; i < size; ++i)
     {
-      for (std::uint32_t w : triangles[fan[i]])
+      for (std::uint32_t w : triangles[fans[begin + i]])
       {
         if (w != v)
         {
-          byNeighbour[w].push_back(i);
+          byNeighbour.emplace_back(w, i);
         }
       }
     }
-    UnionFind local(fan.size());
-    for (const auto& [w, list] : byNeighbour)
-    {
-      for (std::size_t i = 1; i < list.size(); ++i)
+    std::sort(byNeighbour.begin(), byNeighbour.end());
+    parent.resize(size);
+    std::iota(parent.begin(), parent.end(), 0u);
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x)
       {
-        local.Join(static_cast<std::uint32_t>(list[0]), static_cast<std::uint32_t>(list[i]));
+        x = parent[x] = parent[parent[x]];
+      }
+      return x;
+    };
+    for (std::size_t k = 1; k < byNeighbour.size(); ++k)
+    {
+      if (byNeighbour[k].first == byNeighbour[k - 1].first)
+      {
+        parent[find(byNeighbour[k].second)] = find(byNeighbour[k - 1].second);
       }
     }
-    std::size_t fans = 0;
-    for (std::uint32_t i = 0; i < fan.size(); ++i)
+    std::size_t components = 0;
+    for (std::uint32_t i = 0; i < size; ++i)
     {
-      fans += local.Find(i) == i ? 1 : 0;
+      components += find(i) == i ? 1 : 0;
     }
-    topology.NonManifoldVertices += fans > 1 ? 1 : 0;
+    topology.NonManifoldVertices += components > 1 ? 1 : 0;
   }
   if (!topology.Orientable)
   {

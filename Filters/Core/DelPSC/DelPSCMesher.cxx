@@ -57,17 +57,28 @@ struct LinkShape
 LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
 {
   // Called for every vertex whose umbrella changed: buffers on the stack (a link has a few
-  // dozen vertices), not allocations nor thread-local lookups.
-  boost::container::small_vector<std::uint32_t, 64> ids;
-  for (const auto& [a, b] : edges)
+  // dozen vertices), not allocations nor thread-local lookups. One sort of (vertex id,
+  // edge end) numbers the link vertices and gives their degrees (run lengths) at once.
+  boost::container::small_vector<std::uint64_t, 64> ends;
+  for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    ids.push_back(a);
-    ids.push_back(b);
+    ends.push_back(std::uint64_t(edges[e].first) << 32 | (2 * e));
+    ends.push_back(std::uint64_t(edges[e].second) << 32 | (2 * e + 1));
   }
-  std::sort(ids.begin(), ids.end());
-  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-  boost::container::small_vector<std::uint32_t, 32> degree(ids.size(), 0), parent(ids.size()),
-    vertices(ids.size(), 0), ones(ids.size(), 0);
+  std::sort(ends.begin(), ends.end());
+  boost::container::small_vector<std::uint32_t, 64> local(ends.size());
+  boost::container::small_vector<std::uint32_t, 32> degree, parent;
+  LinkShape shape;
+  for (std::size_t k = 0; k < ends.size(); ++k)
+  {
+    if (k == 0 || (ends[k] >> 32) != (ends[k - 1] >> 32))
+    {
+      degree.push_back(0);
+    }
+    ++degree.back();
+    local[ends[k] & 0xffffffffu] = static_cast<std::uint32_t>(degree.size() - 1);
+  }
+  parent.resize(degree.size());
   std::iota(parent.begin(), parent.end(), 0u);
   auto find = [&](std::uint32_t x) {
     while (parent[x] != x)
@@ -76,29 +87,25 @@ LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>
     }
     return x;
   };
-  auto index = [&](std::uint32_t id) {
-    return static_cast<std::uint32_t>(std::lower_bound(ids.begin(), ids.end(), id) - ids.begin());
-  };
-  for (const auto& [a, b] : edges)
+  for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    const std::uint32_t i = index(a), j = index(b);
-    ++degree[i];
-    ++degree[j];
-    parent[find(i)] = find(j);
+    parent[find(local[2 * e])] = find(local[2 * e + 1]);
   }
-  LinkShape shape;
-  for (std::uint32_t i = 0; i < ids.size(); ++i)
+  // Per component (at its root): does it have an end, a vertex of one link edge?
+  boost::container::small_vector<std::uint8_t, 32> root(degree.size(), 0), open(degree.size(), 0);
+  for (std::uint32_t i = 0; i < degree.size(); ++i)
   {
     shape.Simple = shape.Simple && degree[i] <= 2;
-    ++vertices[find(i)];
-    ones[find(i)] += degree[i] == 1 ? 1 : 0;
+    const std::uint32_t r = find(i);
+    root[r] = 1;
+    open[r] |= degree[i] == 1 ? 1 : 0;
   }
-  for (std::uint32_t i = 0; i < ids.size(); ++i)
+  for (std::uint32_t i = 0; i < degree.size(); ++i)
   {
-    if (vertices[i] > 0)
+    if (root[i])
     {
       ++shape.Components;
-      shape.Cycles += ones[i] == 0 ? 1 : 0;
+      shape.Cycles += open[i] ? 0 : 1;
     }
   }
   return shape;
@@ -142,7 +149,7 @@ public:
     this->Refinement.SetObserver([this](const FacetKey& key) {
       for (const VertexHandle& v : key)
       {
-        this->Dirty.insert(v->info());
+        this->Dirty.push_back(v->info());
       }
     });
     this->InsertInitialPoints();
@@ -276,7 +283,7 @@ private:
     }
     this->Labels[id] = label;
     this->Handles[id] = v;
-    this->Dirty.insert(id);
+    this->Dirty.push_back(id);
     this->ForgetHidden();
   }
 
@@ -412,7 +419,7 @@ private:
       {
         const VertexHandle v = this->BallVertex[removed];
         this->Handles[v->info()] = VertexHandle();
-        this->Dirty.insert(v->info());
+        this->Dirty.push_back(v->info());
         this->BallVertex[removed] = VertexHandle();
         this->Refinement.Remove(v);
       }
@@ -594,6 +601,9 @@ private:
 
   void ProcessDirty()
   {
+    // In increasing id order, each once (as a std::set would give, without its nodes).
+    std::sort(this->Dirty.begin(), this->Dirty.end());
+    this->Dirty.erase(std::unique(this->Dirty.begin(), this->Dirty.end()), this->Dirty.end());
     for (std::uint32_t id : this->Dirty)
     {
       this->DiskBad.erase(id);
@@ -855,7 +865,8 @@ private:
   std::vector<VertexHandle> Handles;    ///< by vertex info; null once removed or hidden
   std::vector<VertexHandle> BallVertex; ///< by ball
   std::set<std::uint32_t> HiddenBalls;
-  std::set<std::uint32_t> Dirty, DiskBad, SeparationBad;
+  std::vector<std::uint32_t> Dirty; ///< ids whose umbrella changed, with repeats
+  std::set<std::uint32_t> DiskBad, SeparationBad;
   std::vector<std::pair<FacetKey, const RestrictedFacet*>> Umbrella;
   std::vector<Expected> SurfaceExpected; ///< scratch of ExpectedAt
   std::vector<std::pair<std::uint32_t, std::uint32_t>> Link;
@@ -1093,8 +1104,11 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
   }
   // On the other core while the model is protected and meshed (it only reads the mesh; an
   // exception on the way out waits for it in the future's destructor, before mesh goes).
+  // Small models are checked in this thread, later: under ~1 ms of work, less than what a
+  // thread costs here (its stack, its malloc arena, their page faults).
+  const std::launch policy = mesh.Triangles.size() < 2000 ? std::launch::deferred : std::launch::async;
   std::future<std::size_t> crossings =
-    std::async(std::launch::async, [&mesh] { return CountSelfIntersections(mesh, 1000); });
+    std::async(policy, [&mesh] { return CountSelfIntersections(mesh, 1000); });
   auto reportCrossings = [&result](std::size_t count) {
     if (count > 0)
     {

@@ -357,29 +357,36 @@ public:
     if (Kind::Weighted)
     {
       // A vertex of the hole that is not on its boundary disappears (hidden by the site).
-      this->OnBoundary.clear();
+      // Boundary vertices are stamped (by id) rather than sorted and searched.
+      if (this->HoleStamps.size() < this->NextId)
+      {
+        this->HoleStamps.resize(this->NextId, 0u);
+      }
+      const std::uint32_t stamp = ++this->HoleStamp;
       for (const Facet& f : this->Boundary)
       {
         for (int m = 1; m < 4; ++m)
         {
-          this->OnBoundary.push_back(f.first->vertex((f.second + m) & 3));
+          const VertexHandle u = f.first->vertex((f.second + m) & 3);
+          if (!this->Tr.is_infinite(u))
+          {
+            this->HoleStamps[u->info()] = stamp;
+          }
         }
       }
-      std::sort(this->OnBoundary.begin(), this->OnBoundary.end());
       for (const CellHandle& c : this->Conflicts)
       {
         for (int i = 0; i < 4; ++i)
         {
           const VertexHandle u = c->vertex(i);
-          if (!this->Tr.is_infinite(u) &&
-            !std::binary_search(this->OnBoundary.begin(), this->OnBoundary.end(), u))
+          if (!this->Tr.is_infinite(u) && this->HoleStamps[u->info()] != stamp)
           {
+            this->HoleStamps[u->info()] = stamp; // reported once
             this->Hidden.push_back(u->info());
           }
         }
       }
       std::sort(this->Hidden.begin(), this->Hidden.end());
-      this->Hidden.erase(std::unique(this->Hidden.begin(), this->Hidden.end()), this->Hidden.end());
     }
     const VertexHandle v = this->Tr.insert_in_hole(site, this->Conflicts.begin(),
       this->Conflicts.end(), this->Boundary.front().first, this->Boundary.front().second);
@@ -761,12 +768,12 @@ private:
     {
       std::swap(ta, tb);
     }
-    Vec3 a = anchor + ta * normal;
-    Vec3 b = anchor + tb * normal;
-    if (!this->Region.Clip(a, b))
+    if (!this->Region.ClipLine(anchor, normal, ta, tb))
     {
       return;
     }
+    const Vec3 a = anchor + ta * normal;
+    const Vec3 b = anchor + tb * normal;
     this->Hits.clear();
     if (this->Labeled)
     {
@@ -852,7 +859,8 @@ private:
   std::vector<CellHandle> Star;
   std::vector<Vec3> Hits;
   std::vector<std::uint32_t> HitLabels;
-  std::vector<VertexHandle> OnBoundary;
+  std::vector<std::uint32_t> HoleStamps; ///< per vertex id, the last Insert that marked it
+  std::uint32_t HoleStamp = 0;
   std::vector<std::uint32_t> Hidden;
   bool Labeled = false;
   std::function<void(const FacetKey&)> Observer;

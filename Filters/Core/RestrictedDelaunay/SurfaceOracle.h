@@ -33,8 +33,10 @@ struct Box3
   {
     return (p.array() >= this->Low.array()).all() && (p.array() <= this->High.array()).all();
   }
-  /// Clips the segment [a, b] to the box (Liang–Barsky); false if nothing is left.
-  bool Clip(Vec3& a, Vec3& b) const;
+  /// Clips the parameters [t0, t1] of the line origin + t direction to the box
+  /// (Liang–Barsky); false if nothing is left. The origin should be near the box: far
+  /// away, origin + t direction would lose the digits that matter inside it.
+  bool ClipLine(const Vec3& origin, const Vec3& direction, double& t0, double& t1) const;
 };
 
 /// Points on S with the outward unit normal at each (the normal of the face or the gradient).
@@ -75,50 +77,32 @@ public:
   virtual SurfaceSample Sample(double spacing) const = 0;
 };
 
-inline bool Box3::Clip(Vec3& a, Vec3& b) const
+inline bool Box3::ClipLine(const Vec3& origin, const Vec3& direction, double& t0, double& t1) const
 {
-  // Parametrised from the end nearer the box: a dual edge can start at the circumcenter of a
-  // nearly flat tetrahedron, 1e13 away, and a + t (b - a) would then lose every digit that
-  // matters inside the box.
-  const Vec3 middle = 0.5 * (this->Low + this->High);
-  const bool swapped = (a - middle).squaredNorm() > (b - middle).squaredNorm();
-  const Vec3 base = swapped ? b : a;
-  const Vec3 other = swapped ? a : b;
-  const double length = (other - base).norm();
-  if (!(length > 0.0) || !std::isfinite(length))
-  {
-    return length == 0.0 && this->Contains(base);
-  }
-  const Vec3 d = (other - base) / length;
-  double t0 = 0.0;
-  double t1 = length;
   for (int axis = 0; axis < 3; ++axis)
   {
-    if (d[axis] == 0.0)
+    if (direction[axis] == 0.0)
     {
-      if (base[axis] < this->Low[axis] || base[axis] > this->High[axis])
+      if (origin[axis] < this->Low[axis] || origin[axis] > this->High[axis])
       {
         return false;
       }
       continue;
     }
-    double tl = (this->Low[axis] - base[axis]) / d[axis];
-    double th = (this->High[axis] - base[axis]) / d[axis];
+    const double inverse = 1.0 / direction[axis];
+    double tl = (this->Low[axis] - origin[axis]) * inverse;
+    double th = (this->High[axis] - origin[axis]) * inverse;
     if (tl > th)
     {
       std::swap(tl, th);
     }
     t0 = std::max(t0, tl);
     t1 = std::min(t1, th);
-    if (t0 > t1)
+    if (!(t0 <= t1))
     {
       return false;
     }
   }
-  const Vec3 first = base + t0 * d;
-  const Vec3 second = base + t1 * d;
-  a = swapped ? second : first;
-  b = swapped ? first : second;
   return true;
 }
 } // namespace faithful

@@ -185,42 +185,45 @@ private:
     {
       for (int axis = 0; axis < 3; ++axis)
       {
-        Flat[axis] = d[axis] == 0.0;
-        Inverse[axis] = Flat[axis] ? 0.0 : 1.0 / d[axis];
+        // Below DBL_MIN 1 / d overflows: such an axis is flat too (it moves by < 1e-300).
+        this->Flat[axis] = !(std::abs(d[axis]) >= std::numeric_limits<double>::min());
+        this->Inverse[axis] = this->Flat[axis] ? 0.0 : 1.0 / d[axis];
       }
+      this->AnyFlat = this->Flat[0] || this->Flat[1] || this->Flat[2];
     }
-    /// Slab test against the (enlarged) box of a node.
+    /// Slab test against the (enlarged) box of a node; without branches unless an axis is
+    /// flat (axis-aligned dual edges: common on CAD models).
     bool Crosses(const Node& node) const
     {
       double low = 0.0, high = 1.0;
-      for (int axis = 0; axis < 3; ++axis)
+      if (this->AnyFlat)
       {
-        if (this->Flat[axis])
+        for (int axis = 0; axis < 3; ++axis)
         {
-          if (this->Origin[axis] < node.Low[axis] || this->Origin[axis] > node.High[axis])
+          if (this->Flat[axis] &&
+            (this->Origin[axis] < node.Low[axis] || this->Origin[axis] > node.High[axis]))
           {
             return false;
           }
-          continue;
-        }
-        double t0 = (node.Low[axis] - this->Origin[axis]) * this->Inverse[axis];
-        double t1 = (node.High[axis] - this->Origin[axis]) * this->Inverse[axis];
-        if (t0 > t1)
-        {
-          std::swap(t0, t1);
-        }
-        low = std::max(low, t0);
-        high = std::min(high, t1);
-        if (low > high)
-        {
-          return false;
         }
       }
-      return true;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        if (this->AnyFlat && this->Flat[axis])
+        {
+          continue;
+        }
+        const double t0 = (node.Low[axis] - this->Origin[axis]) * this->Inverse[axis];
+        const double t1 = (node.High[axis] - this->Origin[axis]) * this->Inverse[axis];
+        low = std::max(low, std::min(t0, t1));
+        high = std::min(high, std::max(t0, t1));
+      }
+      return low <= high;
     }
     Vec3 Origin;
     Vec3 Inverse;
     std::array<bool, 3> Flat;
+    bool AnyFlat;
   };
 
   /// The point of triangle abc nearest to p, by the Voronoi regions of its vertices, edges
