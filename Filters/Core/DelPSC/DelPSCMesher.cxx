@@ -54,8 +54,64 @@ struct LinkShape
   }
 };
 
+/// The usual link, a few edges every vertex of which is on two: its cycles counted by
+/// walking them (no sort, no buffers). False if some vertex is on one or more than two.
+bool CountCyclesOfSimpleLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges, LinkShape& shape)
+{
+  constexpr std::size_t most = 16;
+  const std::size_t k = edges.size();
+  if (k == 0 || k > most)
+  {
+    return false;
+  }
+  for (std::size_t e = 0; e < k; ++e)
+  {
+    for (const std::uint32_t x : { edges[e].first, edges[e].second })
+    {
+      int degree = 0;
+      for (std::size_t f = 0; f < k; ++f)
+      {
+        degree += (edges[f].first == x) + (edges[f].second == x);
+      }
+      if (degree != 2)
+      {
+        return false;
+      }
+    }
+  }
+  std::array<bool, most> walked{};
+  shape = LinkShape();
+  for (std::size_t start = 0; start < k; ++start)
+  {
+    if (walked[start])
+    {
+      continue;
+    }
+    ++shape.Cycles;
+    walked[start] = true;
+    std::uint32_t at = edges[start].second;
+    while (at != edges[start].first)
+    {
+      std::size_t f = 0;
+      while (walked[f] || (edges[f].first != at && edges[f].second != at))
+      {
+        ++f; // exists: every vertex is on two edges
+      }
+      walked[f] = true;
+      at = edges[f].first == at ? edges[f].second : edges[f].first;
+    }
+  }
+  shape.Components = shape.Cycles;
+  return true;
+}
+
 LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges)
 {
+  LinkShape shape;
+  if (CountCyclesOfSimpleLink(edges, shape))
+  {
+    return shape;
+  }
   // Called for every vertex whose umbrella changed: buffers on the stack (a link has a few
   // dozen vertices), not allocations nor thread-local lookups. One sort of (vertex id,
   // edge end) numbers the link vertices and gives their degrees (run lengths) at once.
@@ -68,7 +124,6 @@ LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>
   std::sort(ends.begin(), ends.end());
   boost::container::small_vector<std::uint32_t, 64> local(ends.size());
   boost::container::small_vector<std::uint32_t, 32> degree, parent;
-  LinkShape shape;
   for (std::size_t k = 0; k < ends.size(); ++k)
   {
     if (k == 0 || (ends[k] >> 32) != (ends[k - 1] >> 32))
