@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The restricted-Delaunay refinement engine shared by the meshers: its incremental
 // maintenance gives exactly the restricted facets a full rebuild gives (after insertions
-// and after removals), the weighted engine with zero weights is the unweighted one, and
+// and after removals, unweighted on an implicit surface and weighted on a mesh with hidden
+// vertices), the weighted engine with zero weights is the unweighted one, and
 // the mesh oracle's filtered segment queries find exactly what CGAL finds on every triangle,
 // and its nearest-triangle queries give CGAL's AABB-tree distances.
 #include "ImplicitShapes.h"
@@ -112,6 +113,42 @@ TEST(RefinementEngine, IncrementalEqualsRebuild)
   Engine rebuiltAfterRemoval(oracle, NeverBad);
   ASSERT_TRUE(rebuiltAfterRemoval.InsertInitial(Sites<rdt::Delaunay>(kept)));
   EXPECT_EQ(FacetSet(incremental), FacetSet(rebuiltAfterRemoval));
+}
+
+// Weighted, on a mesh, with sites that hide others: insertion skips the boundary facets of
+// a hole whose dual edges met S nowhere (their new dual edges are parts of the old ones,
+// hidden vertices or not); the result must still be a rebuild's.
+TEST(RefinementEngine, WeightedIncrementalEqualsRebuildOnAMesh)
+{
+  const TriangleMesh cylinder = test::Cylinder(48, 6);
+  TriangleMeshOracle oracle(cylinder, {});
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<rdt::Regular::Site> sites;
+  for (int i = 0; i < 500; ++i)
+  {
+    // Near the side or a cap; a quarter of them weighted, some enough to hide neighbours.
+    const double t = 2.0 * 3.14159265358979323846 * unit(rng);
+    const double r = unit(rng) < 0.8 ? 1.0 + 0.02 * (unit(rng) - 0.5) : std::sqrt(unit(rng));
+    const double z = r >= 0.99 ? unit(rng) : (unit(rng) < 0.5 ? 0.0 : 1.0);
+    const double weight = unit(rng) < 0.25 ? std::pow(0.02 + 0.1 * unit(rng), 2) : 0.0;
+    sites.push_back(rdt::Regular::MakeSite(Vec3(r * std::cos(t), r * std::sin(t), z), weight));
+  }
+  using Engine = rdt::RefinementEngine<rdt::Regular>;
+  Engine incremental(oracle, NeverBad);
+  ASSERT_TRUE(incremental.InsertInitial(std::vector<rdt::Regular::Site>(sites.begin(), sites.begin() + 60)));
+  std::size_t hiding = 0;
+  for (std::size_t i = 60; i < sites.size(); ++i)
+  {
+    incremental.Insert(sites[i]);
+    hiding += incremental.LastHidden().empty() ? 0 : 1;
+  }
+  Engine rebuilt(oracle, NeverBad);
+  ASSERT_TRUE(rebuilt.InsertInitial(sites));
+  EXPECT_GT(hiding, 0u); // the hidden-vertex path was taken
+  EXPECT_GT(rebuilt.GetRestricted().size(), 300u);
+  EXPECT_EQ(incremental.GetTriangulation().number_of_vertices(), rebuilt.GetTriangulation().number_of_vertices());
+  EXPECT_EQ(FacetSet(incremental), FacetSet(rebuilt));
 }
 
 TEST(RefinementEngine, ZeroWeightsAreUnweighted)

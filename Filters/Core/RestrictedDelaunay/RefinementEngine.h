@@ -352,6 +352,20 @@ public:
     {
       return VertexHandle();
     }
+    // A facet on the hole's boundary keeps its vertices and its dual line; only its end on
+    // the hole's side moves, inward: its new dual edge is part of the old one (a ball
+    // orthogonal to the facet's vertices and empty of the others and the site was empty of
+    // the others; a vertex the site hides has the least power nowhere, so it never was a
+    // ball's only obstacle). So one that met S nowhere still does not: not computed again.
+    this->QuietBoundary.clear();
+    for (const Facet& f : this->Boundary)
+    {
+      if (!((f.first->info().Bits >> f.second) & 1))
+      {
+        this->QuietBoundary.push_back(Ids(this->Key(f.first, f.second)));
+      }
+    }
+    std::sort(this->QuietBoundary.begin(), this->QuietBoundary.end());
     this->UnregisterFacetsOf(this->Conflicts);
     this->Hidden.clear();
     if (Kind::Weighted)
@@ -658,6 +672,11 @@ private:
         {
           continue;
         }
+        if (c->vertex(i) == v && !this->QuietBoundary.empty() &&
+          std::binary_search(this->QuietBoundary.begin(), this->QuietBoundary.end(), Ids(this->Key(c, i))))
+        {
+          continue; // a boundary facet of the hole that met S nowhere: see Insert
+        }
         this->Register(Facet(c, i));
       }
     }
@@ -859,6 +878,7 @@ private:
   std::vector<CellHandle> Star;
   std::vector<Vec3> Hits;
   std::vector<std::uint32_t> HitLabels;
+  std::vector<std::array<std::uint32_t, 3>> QuietBoundary; ///< of the last Insert: see there
   std::vector<std::uint32_t> HoleStamps; ///< per vertex id, the last Insert that marked it
   std::uint32_t HoleStamp = 0;
   std::vector<std::uint32_t> Hidden;
