@@ -546,7 +546,8 @@ int Usage(const char* program)
               "                      bunny00, fandisk (default: all)\n"
               "  --epsilon-scale S   epsilon = diag(bounds) / S (default 40)\n"
               "  --repeat N          runs of each method, alternating, each in a fresh child; the\n"
-              "                      fastest is reported (default 3)\n"
+              "                      fastest is reported, and the geometric mean of the rounds'\n"
+              "                      time ratios (default 4, even: see ForkedRun.h)\n"
               "  --seed N            seed of CGAL's default random generator (default 1)\n"
               "  --data DIR          folder of the .off inputs (default %s)\n"
               "  --mesh3-manifold    pass CGAL::parameters::manifold() to make_mesh_3\n",
@@ -562,7 +563,7 @@ int main(int argc, char* argv[])
   std::string data = FAITHFUL_TEST_DATA_DIR;
   bool mesh3Manifold = false;
   unsigned seed = 1;
-  int repeat = 3;
+  int repeat = 4;
   for (int i = 1; i < argc; ++i)
   {
     const std::string option = argv[i];
@@ -629,7 +630,7 @@ int main(int argc, char* argv[])
     CGAL_VERSION_STR);
   std::printf("# eps = diag(bounds)/%g; CGAL: angle 30, radius/size eps, distance eps; Mesh_3 without "
               "features, no cell criterion, no_perturb, no_exude%s; CGAL random seed %u; fastest of %d "
-              "alternating runs\n",
+              "alternating runs (and the geometric mean of the rounds' time ratios)\n",
     scale, mesh3Manifold ? ", manifold()" : "", seed, repeat);
   std::printf("# out->S, S->out, H = max: Hausdorff distances to the true surface in eps units (dense "
               "sample spacing diag/%g); chi = Euler characteristic, ref = the true surface's; selfX "
@@ -639,9 +640,11 @@ int main(int argc, char* argv[])
   PrintHeader();
 
   auto runCase = [&](const Case& c, bool implicit) {
-    const auto [ours, theirs] = faithful::testing::FastestOfAlternating<Report>(repeat,
+    const auto runs = faithful::testing::FastestOfAlternating<Report>(repeat,
       [&] { return RunFaithful(c); },
       [&] { return implicit ? RunCgalImplicit(c) : RunCgalMesh3(c, mesh3Manifold); });
+    const Report& ours = runs.First;
+    const Report& theirs = runs.Second;
     if (ours.Ok)
     {
       PrintRow(c, ours.Result);
@@ -661,8 +664,8 @@ int main(int argc, char* argv[])
     }
     if (ours.Ok && theirs.Ok && theirs.Result.Seconds > 0.0)
     {
-      std::printf("%-13s time ratio faithful/CGAL = %.2f\n", c.Name.c_str(),
-        ours.Result.Seconds / theirs.Result.Seconds);
+      std::printf("%-13s time ratio faithful/CGAL: fastest runs %.2f, mean of the rounds %.2f\n", c.Name.c_str(),
+        ours.Result.Seconds / theirs.Result.Seconds, runs.MeanRatio);
     }
     std::fflush(stdout);
   };

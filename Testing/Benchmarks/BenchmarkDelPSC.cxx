@@ -217,7 +217,7 @@ void Print(const Case& c, const Report& r, long inputEuler)
     return;
   }
   const Row& x = r.Result;
-  std::printf("%-10s %8.4g %-10s %7.3f %7.1f %7llu %7llu %6.1f %6.1f %6.3f %6.3f %6s %3ld(%ld) %4llu %5llu\n", c.Name.c_str(),
+  std::printf("%-10s %8.4g %-10s %7.4f %7.1f %7llu %7llu %6.1f %6.1f %6.3f %6.3f %6s %3ld(%ld) %4llu %5llu\n", c.Name.c_str(),
     c.Lambda, x.Method, x.Seconds, x.PeakMB, static_cast<unsigned long long>(x.Vertices),
     static_cast<unsigned long long>(x.Triangles), x.MinAngleAway, x.MinAngleNear, x.OutToInput, x.InputToOut,
     x.Closed ? "yes" : "no", x.Euler, inputEuler, static_cast<unsigned long long>(x.Components),
@@ -230,7 +230,7 @@ int main(int argc, char** argv)
 {
   std::vector<std::pair<std::string, TriangleMesh>> models;
   std::vector<std::string> names;
-  int repeat = 3;
+  int repeat = 4;
   for (int i = 1; i < argc; ++i)
   {
     const std::string argument = argv[i];
@@ -242,8 +242,9 @@ int main(int argc, char** argv)
     {
       std::printf("usage: %s [--repeat N] [model.off ...]\n"
                   "  --repeat N  runs of each method, alternating, each in a fresh child; the\n"
-                  "              fastest is reported (default 3: this machine's timings vary by\n"
-                  "              +-20%% from run to run)\n",
+                  "              fastest is reported, and the geometric mean of the rounds'\n"
+                  "              time ratios (default 4, even: the order within a round\n"
+                  "              alternates, see ForkedRun.h)\n",
         argv[0]);
       return 0;
     }
@@ -273,7 +274,7 @@ int main(int argc, char** argv)
     models.emplace_back(name.substr(0, name.find('.')), mesh);
   }
   std::printf("# DelPSC beside CGAL %s Mesh_3 with features (surface only), single-threaded; lambda as faithful's default;"
-              " fastest of %d alternating runs\n",
+              " fastest of %d alternating runs (and the geometric mean of the rounds' ratios)\n",
     CGAL_VERSION_STR, repeat);
   std::printf("%-10s %8s %-10s %7s %7s %7s %7s %6s %6s %6s %6s %6s %7s %4s %5s\n", "model", "lambda", "method",
     "time_s", "peak_MB", "verts", "tris", "angAwy", "angNr", "out/l", "in/l", "closed", "chi(in)", "comp", "selfx");
@@ -298,10 +299,15 @@ int main(int argc, char** argv)
       }
     }
     const long euler = faithful::AnalyzeTopology(mesh.Triangles).EulerCharacteristic;
-    const auto [faithfulBest, cgalBest] = faithful::testing::FastestOfAlternating<Report>(
+    const auto runs = faithful::testing::FastestOfAlternating<Report>(
       repeat, [&] { return RunFaithful(c); }, [&] { return RunCgal(c); });
-    Print(c, faithfulBest, euler);
-    Print(c, cgalBest, euler);
+    Print(c, runs.First, euler);
+    Print(c, runs.Second, euler);
+    if (runs.First.Ok && runs.Second.Ok && runs.Second.Result.Seconds > 0.0)
+    {
+      std::printf("%-10s time ratio faithful/Mesh_3: fastest runs %.2f, mean of the rounds %.2f\n", name.c_str(),
+        runs.First.Result.Seconds / runs.Second.Result.Seconds, runs.MeanRatio);
+    }
   }
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -110,14 +111,27 @@ Report RunInChild(const std::function<Report()>& work)
   return report;
 }
 
-/// Runs two methods `repeat` times each, alternating, every run in a fresh child, and keeps
-/// the fastest successful report of each (Report::Ok, Report::Result.Seconds): both see the
-/// same machine load, which on this machine varies by +-20% from run to run.
+/// The fastest successful report of each of two methods run `repeat` times each,
+/// alternating, every run in a fresh child (Report::Ok, Report::Result.Seconds), and the
+/// geometric mean over the rounds of first / second time within a round. On this machine
+/// successive children of a fork run on alternating cores (0, 1, 0, 1, …: measured), and
+/// the two cores differ in speed by up to 30%, for seconds at a time: so the order within
+/// a round alternates too (first-second, second-first, …), each method gets each core
+/// equally often, and over each two rounds the cores' difference cancels in the product.
 template <class Report>
-std::pair<Report, Report> FastestOfAlternating(
+struct Alternated
+{
+  Report First, Second;
+  double MeanRatio = 0.0; ///< geometric mean; 0 when no round had both runs succeed
+};
+
+template <class Report>
+Alternated<Report> FastestOfAlternating(
   int repeat, const std::function<Report()>& first, const std::function<Report()>& second)
 {
-  std::pair<Report, Report> best;
+  Alternated<Report> best;
+  double logSum = 0.0;
+  int rounds = 0;
   auto keep = [](Report& kept, const Report& candidate, int run) {
     if (run == 0 || (candidate.Ok && (!kept.Ok || candidate.Result.Seconds < kept.Result.Seconds)))
     {
@@ -126,9 +140,26 @@ std::pair<Report, Report> FastestOfAlternating(
   };
   for (int run = 0; run < std::max(1, repeat); ++run)
   {
-    keep(best.first, RunInChild<Report>(first), run);
-    keep(best.second, RunInChild<Report>(second), run);
+    Report a, b;
+    if (run % 2 == 0)
+    {
+      a = RunInChild<Report>(first);
+      b = RunInChild<Report>(second);
+    }
+    else
+    {
+      b = RunInChild<Report>(second);
+      a = RunInChild<Report>(first);
+    }
+    keep(best.First, a, run);
+    keep(best.Second, b, run);
+    if (a.Ok && b.Ok && a.Result.Seconds > 0.0 && b.Result.Seconds > 0.0)
+    {
+      logSum += std::log(a.Result.Seconds / b.Result.Seconds);
+      ++rounds;
+    }
   }
+  best.MeanRatio = rounds > 0 ? std::exp(logSum / rounds) : 0.0;
   return best;
 }
 } // namespace faithful::testing
