@@ -24,14 +24,7 @@ struct UnionFind
   {
     std::iota(this->Parent.begin(), this->Parent.end(), 0u);
   }
-  std::uint32_t Find(std::uint32_t x)
-  {
-    while (this->Parent[x] != x)
-    {
-      x = this->Parent[x] = this->Parent[this->Parent[x]];
-    }
-    return x;
-  }
+  std::uint32_t Find(std::uint32_t x) { return FindRoot(this->Parent, x); }
   void Join(std::uint32_t a, std::uint32_t b) { this->Parent[this->Find(a)] = this->Find(b); }
 };
 
@@ -153,13 +146,7 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
     std::sort(byNeighbour.begin(), byNeighbour.end());
     parent.resize(size);
     std::iota(parent.begin(), parent.end(), 0u);
-    auto find = [&](std::uint32_t x) {
-      while (parent[x] != x)
-      {
-        x = parent[x] = parent[parent[x]];
-      }
-      return x;
-    };
+    auto find = [&](std::uint32_t x) { return FindRoot(parent, x); };
     for (std::size_t k = 1; k < byNeighbour.size(); ++k)
     {
       if (byNeighbour[k].first == byNeighbour[k - 1].first)

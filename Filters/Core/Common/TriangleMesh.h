@@ -21,6 +21,18 @@ struct TriangleMesh
   std::vector<Triangle> Triangles;
 };
 
+/// The root of x in a union-find forest stored as parent indices (any indexable container:
+/// the small links and fans keep theirs on the stack), halving the path on the way.
+template <class Parents>
+std::uint32_t FindRoot(Parents& parent, std::uint32_t x)
+{
+  while (parent[x] != x)
+  {
+    x = parent[x] = parent[parent[x]];
+  }
+  return x;
+}
+
 struct MeshTopology
 {
   std::size_t Vertices = 0;  ///< vertices used by at least one triangle

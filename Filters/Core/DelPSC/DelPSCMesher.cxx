@@ -135,13 +135,7 @@ LinkShape AnalyzeLink(const std::vector<std::pair<std::uint32_t, std::uint32_t>>
   }
   parent.resize(degree.size());
   std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
+  auto find = [&](std::uint32_t x) { return FindRoot(parent, x); };
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
     parent[find(local[2 * e])] = find(local[2 * e + 1]);

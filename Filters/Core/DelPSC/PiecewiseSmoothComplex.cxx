@@ -27,13 +27,7 @@ PiecewiseSmoothComplex ExtractPiecewiseSmoothComplex(
   const EdgeIndex edges(oriented.Triangles);
   std::vector<std::uint32_t> parent(mesh.Triangles.size());
   std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x)
-    {
-      x = parent[x] = parent[parent[x]];
-    }
-    return x;
-  };
+  auto find = [&](std::uint32_t x) { return FindRoot(parent, x); };
   std::map<std::uint32_t, std::vector<std::uint32_t>> featureNeighbours;
   edges.ForEachEdge([&](EdgeIndex::EdgeKey key, auto first, auto last) {
     const auto a = static_cast<std::uint32_t>(key >> 32);
