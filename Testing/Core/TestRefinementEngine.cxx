@@ -70,7 +70,7 @@ std::vector<typename Kind::Site> Sites(const PointList<3>& points)
   return sites;
 }
 
-const auto NeverBad = [](const auto&) { return 0.0; };
+const auto NeverBad = [](const auto&, const auto&) { return 0.0; };
 } // namespace
 
 TEST(RefinementEngine, IncrementalEqualsRebuild)

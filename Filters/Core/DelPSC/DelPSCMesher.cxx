@@ -180,7 +180,8 @@ public:
     , Result(result)
     , Oracle(mesh, complex.PatchId)
     , Protection(mesh, complex)
-    , Refinement(this->Oracle, [](const RestrictedFacet& f) { return f.SquaredRadius > 0.0 ? f.SquaredRadius : 0.0; })
+    , Refinement(this->Oracle,
+        [](const RestrictedFacet& f, const std::array<Vec3, 3>&) { return f.SquaredRadius > 0.0 ? f.SquaredRadius : 0.0; })
   {
     this->ReadExpectedShapes();
   }

@@ -232,8 +232,8 @@ ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertifi
 
   const double squaredEpsilon = epsilon * epsilon;
   const double maxRatio = parameters.MaxRadiusEdgeRatio * (1.0 + 1e-9);
-  Engine engine(surface.Oracle, [&](const Engine::RestrictedFacet& facet) {
-    if (facet.SquaredRadius > squaredEpsilon || RadiusEdgeRatio(facet.Vertices) > maxRatio)
+  Engine engine(surface.Oracle, [&](const Engine::RestrictedFacet& facet, const std::array<Vec3, 3>& vertices) {
+    if (facet.SquaredRadius > squaredEpsilon || RadiusEdgeRatio(vertices) > maxRatio)
     {
       return std::max(facet.SquaredRadius, std::numeric_limits<double>::min());
     }

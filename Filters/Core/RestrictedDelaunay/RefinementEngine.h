@@ -188,7 +188,6 @@ public:
   /// crosses S more than once: the furthest point).
   struct RestrictedFacet
   {
-    std::array<Vec3, 3> Vertices;
     Vec3 Center;
     double SquaredRadius = 0.0;
     double Priority = 0.0; ///< > 0: bad, refine it; 0: good
@@ -231,8 +230,9 @@ public:
     }
   };
 
-  /// Priority of a restricted facet: > 0 asks for refinement (larger first), 0 accepts it.
-  using Criterion = std::function<double(const RestrictedFacet&)>;
+  /// Priority of a restricted facet, given also its vertices' positions (not stored with
+  /// it: only a criterion reads them): > 0 asks for refinement (larger first), 0 accepts it.
+  using Criterion = std::function<double(const RestrictedFacet&, const std::array<Vec3, 3>&)>;
 
   RefinementEngine(const SurfaceOracle& oracle, Criterion criterion)
     : Oracle(oracle)
@@ -700,13 +700,13 @@ private:
     const Site& s1 = key[1]->point();
     const Site& s2 = key[2]->point();
     RestrictedFacet record;
-    record.Vertices = { ToVec(Kind::Bare(s0)), ToVec(Kind::Bare(s1)), ToVec(Kind::Bare(s2)) };
+    const std::array<Vec3, 3> vertices = { ToVec(Kind::Bare(s0)), ToVec(Kind::Bare(s1)), ToVec(Kind::Bare(s2)) };
     // The dual edge lies on the line through the facet's (weighted) circumcenter, normal to
     // the facet. Its ends can be 1e13 away (circumcenters of nearly flat tetrahedra, many
     // points on a flat part of S), so the part inside the region is rebuilt from that nearby
     // anchor along the normal: only the parameters of the ends come from the far points.
     const Vec3 anchor = Kind::FacetCenter(this->Tr, s0, s1, s2);
-    Vec3 normal = (record.Vertices[1] - record.Vertices[0]).cross(record.Vertices[2] - record.Vertices[0]);
+    Vec3 normal = (vertices[1] - vertices[0]).cross(vertices[2] - vertices[0]);
     const double norm = normal.norm();
     if (!(norm > 0.0) || !anchor.allFinite())
     {
@@ -721,7 +721,7 @@ private:
     // ball that is not empty; then the circumcenter is computed exactly. Far beyond the
     // region only the side matters, and it is taken from exact predicates.
     const auto& traits = this->Tr.geom_traits();
-    const double squaredRadius0 = (anchor - record.Vertices[0]).squaredNorm() - Kind::Weight(s0);
+    const double squaredRadius0 = (anchor - vertices[0]).squaredNorm() - Kind::Weight(s0);
     auto axisParameter = [&](CellHandle cell, int opposite) {
       const Site& apex = cell->vertex(opposite)->point();
       const Vec3 sv = ToVec(Kind::Bare(apex));
@@ -812,7 +812,7 @@ private:
       const Vec3& hit = this->Hits[h];
       // Power distance to any vertex: the radius² of the ball orthogonal to the weighted
       // vertices (plain squared distance when unweighted).
-      const double squaredRadius = (hit - record.Vertices[0]).squaredNorm() - Kind::Weight(s0);
+      const double squaredRadius = (hit - vertices[0]).squaredNorm() - Kind::Weight(s0);
       if (squaredRadius > record.SquaredRadius)
       {
         record.SquaredRadius = squaredRadius;
@@ -833,7 +833,7 @@ private:
         }
       }
     }
-    record.Priority = this->Bad(record);
+    record.Priority = this->Bad(record, vertices);
     record.Stamp = ++this->Clock;
     const auto [entry, inserted] = this->Restricted.insert_or_assign(key, std::move(record));
     c->info().Bits = static_cast<std::uint8_t>(c->info().Bits | (1u << i));
