@@ -66,8 +66,9 @@ inline Point ToPoint(const Vec3& p)
 // a circumcenter exactly when the filtered one cannot be trusted (as CGAL's meshers do).
 
 /// Per cell: bit i set when facet i of the cell was recorded as restricted (from either of
-/// its two cells). Forgetting the facets of the cells an insertion destroys then looks up
-/// only those, not every facet of the hole (most are not restricted).
+/// its two cells), never cleared: 0 means not restricted at any time the cell lived.
+/// Forgetting the facets of the cells an insertion destroys then looks up only those, and
+/// an insertion skips the hole's boundary facets that stayed unrestricted (RegisterStar).
 struct FacetMarks
 {
   std::uint8_t Bits = 0;
@@ -352,20 +353,6 @@ public:
     {
       return VertexHandle();
     }
-    // A facet on the hole's boundary keeps its vertices and its dual line; only its end on
-    // the hole's side moves, inward: its new dual edge is part of the old one (a ball
-    // orthogonal to the facet's vertices and empty of the others and the site was empty of
-    // the others; a vertex the site hides has the least power nowhere, so it never was a
-    // ball's only obstacle). So one that met S nowhere still does not: not computed again.
-    this->QuietBoundary.clear();
-    for (const Facet& f : this->Boundary)
-    {
-      if (!((f.first->info().Bits >> f.second) & 1))
-      {
-        this->QuietBoundary.push_back(Ids(this->Key(f.first, f.second)));
-      }
-    }
-    std::sort(this->QuietBoundary.begin(), this->QuietBoundary.end());
     this->UnregisterFacetsOf(this->Conflicts);
     this->Hidden.clear();
     if (Kind::Weighted)
@@ -672,10 +659,15 @@ private:
         {
           continue;
         }
-        if (c->vertex(i) == v && !this->QuietBoundary.empty() &&
-          std::binary_search(this->QuietBoundary.begin(), this->QuietBoundary.end(), Ids(this->Key(c, i))))
+        if (c->vertex(i) == v && !((n->info().Bits >> n->index(c)) & 1))
         {
-          continue; // a boundary facet of the hole that met S nowhere: see Insert
+          // A facet of the hole's boundary that met S nowhere (its cell outside the hole,
+          // which survives, was never marked for it) still does not: the facet keeps its
+          // vertices and its dual line, only the end on the hole's side moves inward, so
+          // its new dual edge is part of the old one (a ball orthogonal to its vertices and
+          // empty of the others and the site was empty of the others; a vertex the site
+          // hides has the least power nowhere, so it never was a ball's only obstacle).
+          continue;
         }
         this->Register(Facet(c, i));
       }
@@ -878,7 +870,6 @@ private:
   std::vector<CellHandle> Star;
   std::vector<Vec3> Hits;
   std::vector<std::uint32_t> HitLabels;
-  std::vector<std::array<std::uint32_t, 3>> QuietBoundary; ///< of the last Insert: see there
   std::vector<std::uint32_t> HoleStamps; ///< per vertex id, the last Insert that marked it
   std::uint32_t HoleStamp = 0;
   std::vector<std::uint32_t> Hidden;
