@@ -342,7 +342,21 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
     else if (shared == 1)
     {
       // Only the shared vertex may be common: the edge of each opposite it must miss the other.
+      // Usually one triangle's other two vertices lie strictly on one side of the other's
+      // plane (two orientation predicates), and then they meet at that vertex only.
       const int i = sharedA[0], j = sharedB[0];
+      const K::Point_3 &a0 = ta[i], &a1 = ta[(i + 1) % 3], &a2 = ta[(i + 2) % 3];
+      const K::Point_3 &b0 = tb[j], &b1 = tb[(j + 1) % 3], &b2 = tb[(j + 2) % 3];
+      const CGAL::Orientation b1Side = CGAL::orientation(a0, a1, a2, b1);
+      if (b1Side != CGAL::COPLANAR && b1Side == CGAL::orientation(a0, a1, a2, b2))
+      {
+        return;
+      }
+      const CGAL::Orientation a1Side = CGAL::orientation(b0, b1, b2, a1);
+      if (a1Side != CGAL::COPLANAR && a1Side == CGAL::orientation(b0, b1, b2, a2))
+      {
+        return;
+      }
       const K::Segment_3 oppositeA(point(a[(i + 1) % 3]), point(a[(i + 2) % 3]));
       const K::Segment_3 oppositeB(point(b[(j + 1) % 3]), point(b[(j + 2) % 3]));
       intersects = CGAL::do_intersect(oppositeA, tb) || CGAL::do_intersect(oppositeB, ta);
@@ -368,7 +382,9 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
   };
   try
   {
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test);
+    // Cutoff as in CGAL's own self-intersection test (Polygon_mesh_processing): below 2000
+    // boxes a range is scanned rather than split further (the default 10 is ~2x slower here).
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test, std::ptrdiff_t(2000));
   }
   catch (const Enough&)
   {

@@ -201,26 +201,57 @@ void CheckParameters(const ChewParameters& parameters)
   }
 }
 
-LipschitzCertificate Certify(const SurfaceDescription& surface, const ChewParameters& parameters)
+/// The sample's spacing: RelativeSampleSpacing of the diagonal, but no finer than ε/2 when ε
+/// is given. Finer serves nothing then: the initial points are 2ε apart, and the
+/// certificate tests lr_k > ε / 0.095 (Theorem 7.1), which a resolution of ε/2 moves by
+/// under 5%. (Chosen ε: the diagonal's fraction, as ε is not known yet.)
+double SampleSpacing(const ChewParameters& parameters, double diagonal)
+{
+  return std::max(parameters.RelativeSampleSpacing * diagonal, 0.5 * parameters.Epsilon);
+}
+
+/// ε and the certificate behind it. A chosen ε waits for the Lipschitz estimate (on every
+/// core); a given ε does not need it: the estimate only reports on that ε, so it runs on
+/// the other core beside the refinement.
+struct EpsilonAndCertificate
+{
+  double Epsilon = 0.0;
+  std::future<LipschitzCertificate> Certificate;
+};
+
+EpsilonAndCertificate Certify(const SurfaceDescription& surface, const ChewParameters& parameters)
 {
   if (surface.Sample.Points.size() < 4)
   {
     throw InputError{ "the surface was not found in the given region (fewer than 4 surface points "
                       "at the sampling resolution)" };
   }
-  return ChooseChewEpsilon(
-    surface.Sample, surface.SampleSpacing, surface.NormalDeviation, parameters.Epsilon);
+  EpsilonAndCertificate result;
+  if (parameters.Epsilon > 0.0)
+  {
+    result.Epsilon = parameters.Epsilon;
+    result.Certificate = std::async(std::launch::async, [&surface, epsilon = parameters.Epsilon] {
+      return ChooseChewEpsilon(surface.Sample, surface.SampleSpacing, surface.NormalDeviation, epsilon, 1);
+    });
+    return result;
+  }
+  std::promise<LipschitzCertificate> chosen;
+  result.Certificate = chosen.get_future();
+  LipschitzCertificate certificate =
+    ChooseChewEpsilon(surface.Sample, surface.SampleSpacing, surface.NormalDeviation, 0.0);
+  result.Epsilon = certificate.Epsilon;
+  chosen.set_value(std::move(certificate));
+  return result;
 }
 
 using Clock = std::chrono::steady_clock;
 
-ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertificate& certificate,
+ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate& certified,
   const ChewParameters& parameters, const ProgressCallback& progress, Clock::time_point start)
 {
   ChewResult result;
-  result.Certificate = certificate;
   result.SetupSeconds = std::chrono::duration<double>(Clock::now() - start).count();
-  const double epsilon = result.Certificate.Epsilon;
+  const double epsilon = certified.Epsilon;
   if (!(epsilon > 0.0))
   {
     throw InputError{ "could not choose epsilon: the surface sample is degenerate" };
@@ -332,6 +363,10 @@ ChewResult MeshSurface(const SurfaceDescription& surface, const LipschitzCertifi
     refine();
   }
 
+  const bool capReached = result.Certificate.PointCapReached;
+  result.Certificate = certified.Certificate.get();
+  result.Certificate.PointCapReached = capReached;
+
   Engine::RestrictedMesh restricted = engine.Extract();
   result.Mesh = std::move(restricted.Mesh);
   result.BallRadius = std::move(restricted.BallRadius);
@@ -394,7 +429,7 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
   }
   ImplicitSurfaceOracle oracle([&](const Vec3& q) { return f(frame.FromNormalized(q)); },
     normalizedGradient, bounds);
-  const double spacing = parameters.RelativeSampleSpacing * bounds.Diagonal();
+  const double spacing = SampleSpacing(parameters, bounds.Diagonal());
   ImplicitSurvey survey;
   SurfaceSample sample = oracle.Survey(spacing, 400, survey);
   if (survey.Crossings == 0)
@@ -409,11 +444,11 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
   const double area = static_cast<double>(survey.Crossings) * spacing * spacing / 1.5;
   SurfaceDescription surface{ oracle, std::move(sample), spacing, -1.0, area,
     [cut = survey.CutsBounds] { return !cut; } };
-  const LipschitzCertificate certificate = Certify(surface, parameters);
+  EpsilonAndCertificate certified = Certify(surface, parameters);
   // Two crossings of a dual edge closer than ε/4 may be missed: below the mesh's resolution.
-  oracle.SetMarchingStep(certificate.Epsilon / 4.0);
-  oracle.SetPrecision(1e-6 * certificate.Epsilon);
-  ChewResult result = MeshSurface(surface, certificate, parameters, progress, start);
+  oracle.SetMarchingStep(certified.Epsilon / 4.0);
+  oracle.SetPrecision(1e-6 * certified.Epsilon);
+  ChewResult result = MeshSurface(surface, certified, parameters, progress, start);
   if (survey.CutsBounds)
   {
     result.Warnings.insert(result.Warnings.begin(),
@@ -464,10 +499,11 @@ ChewResult MeshTriangleSurface(
     std::async(std::launch::async, [&inputMesh] { return CountSelfIntersections(inputMesh); });
   // Joined on every path out, exceptions included (a future from std::async joins).
   const TriangleMeshOracle oracle(std::move(mesh));
-  const double spacing = parameters.RelativeSampleSpacing * oracle.Bounds().Diagonal();
+  const double spacing = SampleSpacing(parameters, oracle.Bounds().Diagonal());
   SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(),
     oracle.Area(), [&inputTopology] { return inputTopology.get().IsClosedManifold(); } };
-  ChewResult result = MeshSurface(surface, Certify(surface, parameters), parameters, progress, start);
+  EpsilonAndCertificate certified = Certify(surface, parameters);
+  ChewResult result = MeshSurface(surface, certified, parameters, progress, start);
   std::vector<std::string> warnings;
   const MeshTopology& topology = inputTopology.get();
   if (!topology.IsClosedManifold())

@@ -20,7 +20,7 @@ struct ChewParameters
   double MaxRadiusEdgeRatio = 1.0; ///< Chew's bound: 1 ⇔ every angle ≥ 30°
   std::size_t MaxNumberOfPoints = 1000000;
   /// Spacing of the surface sample behind the Lipschitz estimate and the initial points,
-  /// relative to the bounding-box diagonal.
+  /// relative to the bounding-box diagonal; a given ε makes it at least ε/2.
   double RelativeSampleSpacing = 1.0 / 128.0;
 };
 
@@ -36,8 +36,9 @@ struct ChewResult
   /// other than two facets, on a surface known to be closed (Chew's criteria alone do not
   /// prevent them outside Theorem 7.1).
   std::size_t ManifoldInsertions = 0;
-  /// Time on the calling thread before the first insertion: oracle, surface sample and
-  /// the Lipschitz estimate behind the certificate (for benchmarks).
+  /// Time on the calling thread before the first insertion: oracle, surface sample and,
+  /// when ε is chosen, the Lipschitz estimate (a given ε has it computed on the other core
+  /// during the refinement); for benchmarks.
   double SetupSeconds = 0.0;
   /// Bad facets left as they are: their ball center was already a vertex, or (rounding)
   /// inserting it did not change them. Zero in every test.

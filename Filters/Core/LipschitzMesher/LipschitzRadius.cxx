@@ -190,7 +190,8 @@ private:
   std::vector<Node> Nodes;
 };
 
-double LipschitzRadius(const NormalConeTree& tree, const SurfaceSample& sample, double theta, double spacing)
+double LipschitzRadius(const NormalConeTree& tree, const SurfaceSample& sample, double theta, double spacing,
+  unsigned threads)
 {
   const std::size_t n = sample.Points.size();
   if (n < 2)
@@ -230,7 +231,7 @@ double LipschitzRadius(const NormalConeTree& tree, const SurfaceSample& sample, 
       while (local < current && !shared.compare_exchange_weak(current, local))
       {
       }
-    }, {}, 0.0, 1.0);
+    }, {}, 0.0, 1.0, threads);
     best = shared.load();
     done = subset;
     const double covering = spacing * std::sqrt(static_cast<double>(n) / static_cast<double>(subset));
@@ -252,11 +253,11 @@ double LipschitzRadius(const NormalConeTree& tree, const SurfaceSample& sample, 
 double EstimateLipschitzRadius(const SurfaceSample& sample, double theta, double spacing)
 {
   const NormalConeTree tree(sample);
-  return LipschitzRadius(tree, sample, theta, spacing);
+  return LipschitzRadius(tree, sample, theta, spacing, 0);
 }
 
 LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampleSpacing,
-  double normalDeviation, double userEpsilon)
+  double normalDeviation, double userEpsilon, unsigned threads)
 {
   LipschitzCertificate certificate;
   certificate.NormalDeviation = normalDeviation;
@@ -283,7 +284,7 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
   const NormalConeTree tree(sample);
   for (double theta : candidates)
   {
-    const double radius = LipschitzRadius(tree, sample, theta, sampleSpacing);
+    const double radius = LipschitzRadius(tree, sample, theta, sampleSpacing, threads);
     if (radius < 3.0 * sampleSpacing)
     {
       continue; // a crease or a feature below the sample's resolution
@@ -309,7 +310,7 @@ LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampl
   {
     const double practicalTheta = 150.0 * Degree;
     certificate.Theta = practicalTheta;
-    certificate.LipschitzRadius = LipschitzRadius(tree, sample, practicalTheta, sampleSpacing);
+    certificate.LipschitzRadius = LipschitzRadius(tree, sample, practicalTheta, sampleSpacing, threads);
     certificate.Epsilon = ChewTheoremEpsilonFactor(thetaMax) *
       std::max(certificate.LipschitzRadius, 3.0 * sampleSpacing);
     explanation << "Theorem 7.1 does not apply: no theta below "

@@ -59,8 +59,8 @@ struct LipschitzCertificate
 /// practical choice: lr measured with θ = 150° times the theorem's factor at 19.1°. That lr
 /// ignores creases (the paper reports normal deviations up to π/2 working in practice, §7)
 /// and keeps apart only sheets that face each other: the two sides of a thin part, the walls
-/// of a narrow gap. userEpsilon > 0 is kept, and only
-/// checked against the theorem.
+/// of a narrow gap. userEpsilon > 0 is kept, and only checked against the theorem.
+/// threads: for the searches (0 = every core).
 LipschitzCertificate ChooseChewEpsilon(const SurfaceSample& sample, double sampleSpacing,
-  double normalDeviation, double userEpsilon);
+  double normalDeviation, double userEpsilon, unsigned threads = 0);
 } // namespace faithful
