@@ -7,6 +7,8 @@
 #include <boost/container/small_vector.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -173,11 +175,12 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
 bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component)
 {
   const EdgeIndex edges(triangles);
-  // Per triangle: the ranges of its three edges' entries, read off the sorted index in one
-  // pass (a binary search per side costs more on big meshes). Found again by key, since a
-  // flip below reorders a triangle's sides.
-  using Range = std::pair<EdgeIndex::Iterator, EdgeIndex::Iterator>;
-  std::vector<Range> sides(3 * triangles.size(), Range(edges.End(), edges.End()));
+  // Per triangle: where its three edges' entries start in the sorted index, read off in one
+  // pass (a binary search per side costs more on big meshes; an index, not a pair of
+  // iterators: a quarter of the memory, which is first-touch page faults). Found again by
+  // key, since a flip below reorders a triangle's sides.
+  const std::uint32_t none = ~0u;
+  std::vector<std::uint32_t> sides(3 * triangles.size(), none);
   edges.ForEachEdge([&](EdgeKey key, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
     for (auto entry = first; entry != last; ++entry)
     {
@@ -186,7 +189,7 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
       {
         if (tri[i] != tri[(i + 1) % 3] && EdgeIndex::Key(tri[i], tri[(i + 1) % 3]) == key)
         {
-          sides[3 * entry->second + i] = Range(first, last);
+          sides[3 * entry->second + i] = static_cast<std::uint32_t>(first - edges.Begin());
         }
       }
     }
@@ -216,16 +219,19 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
           continue;
         }
         const EdgeKey key = EdgeIndex::Key(a, b);
-        Range range(edges.End(), edges.End());
+        EdgeIndex::Iterator first = edges.End(), last = edges.End();
         for (int j = 0; j < 3; ++j)
         {
-          const Range& side = sides[3 * t + j];
-          if (side.first != side.second && side.first->first == key)
+          const std::uint32_t side = sides[3 * t + j];
+          if (side != none && edges.Begin()[side].first == key)
           {
-            range = side;
+            first = last = edges.Begin() + side;
+            while (last != edges.End() && last->first == key)
+            {
+              ++last;
+            }
           }
         }
-        const auto [first, last] = range;
         const std::size_t incidentCount = static_cast<std::size_t>(last - first);
         for (auto entry = first; entry != last; ++entry)
         {
@@ -295,33 +301,49 @@ PointList<3> VertexNormals(const TriangleMesh& mesh)
 std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
 {
   using K = CGAL::Epick;
-  using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 3, std::size_t,
-    CGAL::Box_intersection_d::ID_EXPLICIT>;
+  // Float boxes rounded outward (a superset of the overlapping pairs; the exact tests
+  // decide) identified by their triangle's address: half the memory of double boxes with
+  // an explicit id, and box_self_intersection_d copies them once more.
+  using Box = CGAL::Box_intersection_d::Box_with_handle_d<float, 3, const Triangle*,
+    CGAL::Box_intersection_d::ID_FROM_HANDLE>;
   auto point = [&](std::uint32_t v) {
     const Vec3& p = mesh.Points[v];
     return K::Point_3(p.x(), p.y(), p.z());
+  };
+  auto below = [](double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  };
+  auto above = [](double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
   };
   // Degenerate triangles are reported by the topology, not here: they get no box (once per
   // triangle, not once per candidate pair).
   std::vector<Box> boxes;
   boxes.reserve(mesh.Triangles.size());
-  for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
+  for (const Triangle& tri : mesh.Triangles)
   {
-    const Triangle& tri = mesh.Triangles[t];
     if (K::Triangle_3(point(tri[0]), point(tri[1]), point(tri[2])).is_degenerate())
     {
       continue;
     }
-    const CGAL::Bbox_3 box = point(tri[0]).bbox() + point(tri[1]).bbox() + point(tri[2]).bbox();
-    boxes.emplace_back(box, t);
+    float low[3], high[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double a = mesh.Points[tri[0]][axis], b = mesh.Points[tri[1]][axis], c = mesh.Points[tri[2]][axis];
+      low[axis] = below(std::min({ a, b, c }));
+      high[axis] = above(std::max({ a, b, c }));
+    }
+    boxes.emplace_back(low, high, &tri);
   }
   std::size_t count = 0;
   struct Enough
   {
   };
   auto test = [&](const Box& boxA, const Box& boxB) {
-    const Triangle& a = mesh.Triangles[boxA.handle()];
-    const Triangle& b = mesh.Triangles[boxB.handle()];
+    const Triangle& a = *boxA.handle();
+    const Triangle& b = *boxB.handle();
     int shared = 0;
     int sharedA[3], sharedB[3];
     for (int i = 0; i < 3; ++i)

@@ -98,6 +98,7 @@ public:
   }
 
   using Iterator = std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator;
+  Iterator Begin() const { return this->Entries.begin(); }
   Iterator End() const { return this->Entries.end(); }
 
   /// The (edge, triangle) pairs of one edge.

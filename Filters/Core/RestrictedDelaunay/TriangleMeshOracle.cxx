@@ -37,27 +37,35 @@ Vec3 FromCgal(const K::Point_3& p)
 class TriangleTree
 {
 public:
-  TriangleTree(const std::vector<CgalTriangle>& triangles, double scale)
+  /// Adds triangle abc (its number: the count of triangles added before it).
+  void Add(const Vec3& a, const Vec3& b, const Vec3& c)
   {
     constexpr double eps = std::numeric_limits<double>::epsilon();
-    this->Planes.reserve(triangles.size());
-    for (const CgalTriangle& t : triangles)
+    Plane plane;
+    plane.Vertices = { a, b, c };
+    const Vec3 e1 = b - a;
+    const Vec3 e2 = c - a;
+    const Vec3 cross = e1.cross(e2);
+    const double area2 = cross.norm();
+    plane.Normal = area2 > 0.0 ? Vec3(cross / area2) : Vec3::Zero();
+    // The computed unit normal turns by about eps |e1||e2| / |e1 x e2| from the true one:
+    // times the largest distance a query point can be from the triangle (Build's scale),
+    // with room.
+    const double conditioning = area2 > 0.0 ? e1.norm() * e2.norm() / area2 : 0.0;
+    plane.Margin = area2 > 0.0 ? 1e-10 + 64.0 * eps * (1.0 + conditioning)
+                               : std::numeric_limits<double>::infinity();
+    this->Planes.push_back(plane);
+  }
+
+  /// Builds the tree over the triangles added; scale: the largest distance of a query point
+  /// from a triangle.
+  void Build(double scale)
+  {
+    for (Plane& plane : this->Planes)
     {
-      Plane plane;
-      plane.Vertices = { FromCgal(t[0]), FromCgal(t[1]), FromCgal(t[2]) };
-      const Vec3 e1 = plane.Vertices[1] - plane.Vertices[0];
-      const Vec3 e2 = plane.Vertices[2] - plane.Vertices[0];
-      const Vec3 cross = e1.cross(e2);
-      const double area2 = cross.norm();
-      plane.Normal = area2 > 0.0 ? Vec3(cross / area2) : Vec3::Zero();
-      // The computed unit normal turns by about eps |e1||e2| / |e1 x e2| from the true one:
-      // times the largest distance a query point can be from the triangle, with room.
-      const double conditioning = area2 > 0.0 ? e1.norm() * e2.norm() / area2 : 0.0;
-      plane.Margin = area2 > 0.0 ? (1e-10 + 64.0 * eps * (1.0 + conditioning)) * scale
-                                 : std::numeric_limits<double>::infinity();
-      this->Planes.push_back(plane);
+      plane.Margin *= scale;
     }
-    this->Order.resize(triangles.size());
+    this->Order.resize(this->Planes.size());
     for (std::uint32_t k = 0; k < this->Order.size(); ++k)
     {
       this->Order[k] = k;
@@ -75,6 +83,12 @@ public:
       this->Build(centroids, 0, static_cast<std::uint32_t>(this->Order.size()));
     }
   }
+
+  void Reserve(std::size_t n) { this->Planes.reserve(n); }
+  std::size_t Size() const { return this->Planes.size(); }
+  const std::array<Vec3, 3>& Vertices(std::uint32_t t) const { return this->Planes[t].Vertices; }
+  /// Unit normal of triangle t, from its vertex order.
+  const Vec3& Normal(std::uint32_t t) const { return this->Planes[t].Normal; }
 
   /// Calls visit(t) for every triangle t that segment ab may cross.
   template <class Visit>
@@ -347,10 +361,10 @@ private:
 
 struct TriangleMeshOracle::Internals
 {
-  std::vector<CgalTriangle> Triangles; ///< non-degenerate ones, oriented
-  std::vector<Vec3> Normals;           ///< per entry of Triangles
-  std::vector<std::uint32_t> Labels;   ///< per entry of Triangles (empty: none given)
-  std::unique_ptr<TriangleTree> Tree;
+  /// The non-degenerate triangles, oriented, with their normals (the only copy: a
+  /// first-touch page fault costs ~15 µs here, 5 MB of duplicates on the bunny ~20 ms).
+  TriangleTree Tree;
+  std::vector<std::uint32_t> Labels;   ///< per triangle of Tree (empty: none given)
   Box3 Box;
   double Deviation = 0.0;
   double TotalArea = 0.0;
@@ -408,8 +422,7 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
   }
 
   const PointList<3> normals = TriangleNormals(mesh);
-  s.Triangles.reserve(mesh.Triangles.size());
-  s.Normals.reserve(mesh.Triangles.size());
+  s.Tree.Reserve(mesh.Triangles.size());
   s.Labels.reserve(labels.size());
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
@@ -419,8 +432,7 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
     {
       continue;
     }
-    s.Triangles.push_back(triangle);
-    s.Normals.push_back(normals[t]);
+    s.Tree.Add(mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]);
     if (!labels.empty())
     {
       s.Labels.push_back(labels[t]);
@@ -431,13 +443,13 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
       s.Box.Add(mesh.Points[v]);
     }
   }
-  if (s.Triangles.empty())
+  if (s.Tree.Size() == 0)
   {
     throw InputError{ "every triangle of the input mesh is degenerate" };
   }
   // Dual edges are clipped to Bounds(): no segment end is farther from a triangle than its
   // diagonal (the scale of the filter's error bounds).
-  s.Tree = std::make_unique<TriangleTree>(s.Triangles, 2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
+  s.Tree.Build(2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
 
   // Normal deviation between non-disjoint facets: all pairs around each vertex (the fans
   // as one array, offsets per vertex).
@@ -499,7 +511,7 @@ Box3 TriangleMeshOracle::Bounds() const
 
 double TriangleMeshOracle::SquaredDistance(const Vec3& p) const
 {
-  return this->Self->Tree->Nearest(p).first;
+  return this->Self->Tree.Nearest(p).first;
 }
 
 void TriangleMeshOracle::Intersect(const Vec3& a, const Vec3& b, std::vector<Vec3>& hits) const
@@ -520,9 +532,10 @@ void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vec
   }
   boost::container::small_vector<std::pair<Vec3, std::uint32_t>, 8> labeled;
   const bool hasLabels = !this->Self->Labels.empty();
-  const std::vector<CgalTriangle>& triangles = this->Self->Triangles;
-  this->Self->Tree->ForEach(a, b, [&](std::uint32_t t) {
-    const auto intersection = CGAL::intersection(segment, triangles[t]);
+  const TriangleTree& tree = this->Self->Tree;
+  tree.ForEach(a, b, [&](std::uint32_t t) {
+    const std::array<Vec3, 3>& v = tree.Vertices(t);
+    const auto intersection = CGAL::intersection(segment, CgalTriangle(ToCgal(v[0]), ToCgal(v[1]), ToCgal(v[2])));
     if (!intersection)
     {
       return;
@@ -565,7 +578,7 @@ void TriangleMeshOracle::IntersectLabeled(const Vec3& a, const Vec3& b, std::vec
 
 Vec3 TriangleMeshOracle::OutwardNormal(const Vec3& p) const
 {
-  return this->Self->Normals[this->Self->Tree->Nearest(p).second];
+  return this->Self->Tree.Normal(this->Self->Tree.Nearest(p).second);
 }
 
 SurfaceSample TriangleMeshOracle::Sample(double spacing) const
@@ -591,22 +604,23 @@ SurfaceSample TriangleMeshOracle::Sample(double spacing) const
       sample.Normals.push_back(normal);
     }
   };
-  for (std::size_t t = 0; t < s.Triangles.size(); ++t)
+  for (std::uint32_t t = 0; t < s.Tree.Size(); ++t)
   {
-    const Vec3 a = FromCgal(s.Triangles[t][0]), b = FromCgal(s.Triangles[t][1]), c = FromCgal(s.Triangles[t][2]);
-    const int dir = DirectionCell(s.Normals[t]);
+    const auto& [a, b, c] = s.Tree.Vertices(t);
+    const Vec3& normal = s.Tree.Normal(t);
+    const int dir = DirectionCell(normal);
     const double longest = std::max({ (b - a).norm(), (c - b).norm(), (a - c).norm() });
     const int divisions = std::clamp(static_cast<int>(std::ceil(longest / spacing)), 1, 1000);
     if (divisions == 1)
     {
-      add((a + b + c) / 3.0, s.Normals[t], dir);
+      add((a + b + c) / 3.0, normal, dir);
       continue;
     }
     for (int i = 0; i <= divisions; ++i)
       for (int j = 0; i + j <= divisions; ++j)
       {
         const double u = static_cast<double>(i) / divisions, v = static_cast<double>(j) / divisions;
-        add(a + u * (b - a) + v * (c - a), s.Normals[t], dir);
+        add(a + u * (b - a) + v * (c - a), normal, dir);
       }
   }
   return sample;
