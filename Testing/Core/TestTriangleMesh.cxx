@@ -82,4 +82,77 @@ TEST(MeshTopology, FinIsANonManifoldEdge)
   EXPECT_EQ(topology.BoundaryEdges, 3u); // the fin's other three edges
   EXPECT_FALSE(topology.IsClosedManifold());
 }
+
+/// Every edge used by exactly two triangles is traversed in opposite directions by them.
+bool NeighboursAgree(const std::vector<Triangle>& triangles)
+{
+  bool agree = true;
+  EdgeIndex(triangles).ForEachEdge([&](EdgeIndex::EdgeKey key, auto first, auto last) {
+    if (last - first != 2)
+    {
+      return;
+    }
+    const auto a = static_cast<std::uint32_t>(key >> 32);
+    const auto b = static_cast<std::uint32_t>(key & 0xffffffffu);
+    auto forward = [&](const Triangle& t) {
+      for (int i = 0; i < 3; ++i)
+      {
+        if (t[i] == a && t[(i + 1) % 3] == b)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
+    agree = agree && forward(triangles[first->second]) != forward(triangles[(first + 1)->second]);
+  });
+  return agree;
+}
+
+TEST(OrientConsistently, FlippedTrianglesOfTwoCubesAgreeAgain)
+{
+  // Two disjoint cubes, every third triangle flipped: each cube is one component again,
+  // its first triangle keeps its orientation and the others follow it.
+  std::vector<Triangle> triangles = test::UnitCube().Triangles;
+  for (const Triangle& t : Shifted(test::UnitCube().Triangles, 8))
+  {
+    triangles.push_back(t);
+  }
+  for (std::size_t t = 0; t < triangles.size(); t += 3)
+  {
+    std::swap(triangles[t][0], triangles[t][1]);
+  }
+  ASSERT_FALSE(NeighboursAgree(triangles));
+  const Triangle seed = triangles[0];
+  std::vector<std::uint32_t> component;
+  EXPECT_TRUE(OrientConsistently(triangles, component));
+  EXPECT_TRUE(NeighboursAgree(triangles));
+  EXPECT_EQ(triangles[0], seed);
+  ASSERT_EQ(component.size(), triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    EXPECT_EQ(component[t], t < 12 ? 0u : 1u) << "triangle " << t;
+  }
+}
+
+TEST(OrientConsistently, FinAndDegenerateTriangleJoinTheirComponent)
+{
+  // A non-manifold edge (the fin) and a degenerate triangle on a cube edge connect, but
+  // flip nothing: the consistently oriented cube stays as it is. (A triangle first reached
+  // across such an edge is not oriented from it, nor later: flipped cube triangles next to
+  // a non-manifold edge can stay flipped.)
+  std::vector<Triangle> triangles = test::CubeWithFin().Triangles;
+  const std::size_t cubeTriangles = test::UnitCube().Triangles.size();
+  const Triangle edge = triangles[5];
+  triangles.push_back({ edge[0], edge[1], edge[0] });
+  const std::vector<Triangle> before = triangles;
+  std::vector<std::uint32_t> component;
+  OrientConsistently(triangles, component);
+  EXPECT_TRUE(std::equal(before.begin(), before.begin() + static_cast<std::ptrdiff_t>(cubeTriangles), triangles.begin()));
+  ASSERT_EQ(component.size(), triangles.size());
+  for (std::uint32_t c : component)
+  {
+    EXPECT_EQ(c, 0u);
+  }
+}
 } // namespace faithful

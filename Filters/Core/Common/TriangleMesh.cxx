@@ -174,26 +174,51 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
 
 bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component)
 {
-  const EdgeIndex edges(triangles);
-  // Per triangle: where its three edges' entries start in the sorted index, read off in one
-  // pass (a binary search per side costs more on big meshes; an index, not a pair of
-  // iterators: a quarter of the memory, which is first-touch page faults). Found again by
-  // key, since a flip below reorders a triangle's sides.
-  const std::uint32_t none = ~0u;
-  std::vector<std::uint32_t> sides(3 * triangles.size(), none);
-  edges.ForEachEdge([&](EdgeKey key, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
-    for (auto entry = first; entry != last; ++entry)
+  // Each vertex's triangles, ascending, each once (counting sort): the triangles across a
+  // side ab of t are those of a's fan that have the side ab. No sorted edge list — its sort
+  // and 20 bytes per side (first-touch page faults) were most of this function's time.
+  std::uint32_t vertices = 0;
+  for (const Triangle& tri : triangles)
+  {
+    vertices = std::max(vertices, std::max({ tri[0], tri[1], tri[2] }) + 1);
+  }
+  auto firstCorner = [](const Triangle& tri, int i) {
+    return (i < 1 || tri[i] != tri[0]) && (i < 2 || tri[i] != tri[1]);
+  };
+  std::vector<std::uint32_t> offset(static_cast<std::size_t>(vertices) + 1, 0);
+  for (const Triangle& tri : triangles)
+  {
+    for (int i = 0; i < 3; ++i)
     {
-      const Triangle& tri = triangles[entry->second];
+      offset[tri[i] + 1] += firstCorner(tri, i) ? 1 : 0;
+    }
+  }
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  std::vector<std::uint32_t> fans(offset.back());
+  {
+    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
       for (int i = 0; i < 3; ++i)
       {
-        if (tri[i] != tri[(i + 1) % 3] && EdgeIndex::Key(tri[i], tri[(i + 1) % 3]) == key)
+        if (firstCorner(triangles[t], i))
         {
-          sides[3 * entry->second + i] = static_cast<std::uint32_t>(first - edges.Begin());
+          fans[fill[triangles[t][i]]++] = t;
         }
       }
     }
-  });
+  }
+  // How many sides of triangle u are the edge `key` (2 for a degenerate a, b, a).
+  auto sidesOn = [&](std::uint32_t u, EdgeKey key) {
+    const Triangle& tri = triangles[u];
+    int count = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      count += tri[i] != tri[(i + 1) % 3] && EdgeIndex::Key(tri[i], tri[(i + 1) % 3]) == key ? 1 : 0;
+    }
+    return count;
+  };
+
   const std::uint32_t unset = ~0u;
   component.assign(triangles.size(), unset);
   bool orientable = true;
@@ -219,40 +244,45 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
           continue;
         }
         const EdgeKey key = EdgeIndex::Key(a, b);
-        EdgeIndex::Iterator first = edges.End(), last = edges.End();
-        for (int j = 0; j < 3; ++j)
+        // The triangles on the edge, each once per side on it (as an edge list lists them).
+        boost::container::small_vector<std::pair<std::uint32_t, int>, 8> onEdge;
+        std::size_t incidentCount = 0;
+        for (std::uint32_t k = offset[a]; k < offset[a + 1]; ++k)
         {
-          const std::uint32_t side = sides[3 * t + j];
-          if (side != none && edges.Begin()[side].first == key)
-          {
-            first = last = edges.Begin() + side;
-            while (last != edges.End() && last->first == key)
-            {
-              ++last;
-            }
-          }
-        }
-        const std::size_t incidentCount = static_cast<std::size_t>(last - first);
-        for (auto entry = first; entry != last; ++entry)
-        {
-          const std::uint32_t u = entry->second;
-          if (u == t)
+          const std::uint32_t u = fans[k];
+          const Triangle& other = triangles[u];
+          if (other[0] != b && other[1] != b && other[2] != b)
           {
             continue;
           }
-          if (component[u] == unset)
+          // Two distinct corners of a triangle are a side of it; a degenerate one (a, b, a)
+          // has that side twice.
+          const bool degenerate = other[0] == other[1] || other[1] == other[2] || other[2] == other[0];
+          const int copies = degenerate ? sidesOn(u, key) : 1;
+          incidentCount += static_cast<std::size_t>(copies);
+          if (u != t)
           {
-            component[u] = next;
-            // Across a manifold edge the neighbour must run b->a; flip it otherwise.
-            if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
-            {
-              std::swap(triangles[u][0], triangles[u][1]);
-            }
-            stack.push_back(u);
+            onEdge.emplace_back(u, copies);
           }
-          else if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
+        }
+        for (const auto& [u, copies] : onEdge)
+        {
+          for (int copy = 0; copy < copies; ++copy)
           {
-            orientable = false;
+            if (component[u] == unset)
+            {
+              component[u] = next;
+              // Across a manifold edge the neighbour must run b->a; flip it otherwise.
+              if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
+              {
+                std::swap(triangles[u][0], triangles[u][1]);
+              }
+              stack.push_back(u);
+            }
+            else if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
+            {
+              orientable = false;
+            }
           }
         }
       }

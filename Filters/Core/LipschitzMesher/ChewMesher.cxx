@@ -491,12 +491,22 @@ ChewResult MeshTriangleSurface(
   {
     p = frame.ToNormalized(p);
   }
-  // The input checks run beside the meshing, on the other core: the topology (whose
-  // closedness the manifold repair asks for) and the self-intersection test.
-  std::shared_future<MeshTopology> inputTopology =
-    std::async(std::launch::async, [&inputMesh] { return AnalyzeTopology(inputMesh.Triangles); }).share();
-  std::future<std::size_t> inputIntersections =
-    std::async(std::launch::async, [&inputMesh] { return CountSelfIntersections(inputMesh); });
+  // The input checks run beside the meshing, on the other core, one after the other (two
+  // threads would take turns with the meshing on two cores): the topology first (the
+  // manifold repair asks whether the input is closed), then the self-intersection test.
+  std::promise<MeshTopology> topologyFound;
+  std::shared_future<MeshTopology> inputTopology = topologyFound.get_future().share();
+  std::future<std::size_t> inputIntersections = std::async(std::launch::async, [&inputMesh, &topologyFound] {
+    try
+    {
+      topologyFound.set_value(AnalyzeTopology(inputMesh.Triangles));
+    }
+    catch (...)
+    {
+      topologyFound.set_exception(std::current_exception());
+    }
+    return CountSelfIntersections(inputMesh);
+  });
   // Joined on every path out, exceptions included (a future from std::async joins).
   const TriangleMeshOracle oracle(std::move(mesh));
   const double spacing = SampleSpacing(parameters, oracle.Bounds().Diagonal());
