@@ -350,7 +350,7 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
   };
   // Degenerate triangles are reported by the topology, not here: they get no box (once per
   // triangle, not once per candidate pair).
-  std::vector<Box> boxes;
+  LargeVector<Box> boxes;
   boxes.reserve(mesh.Triangles.size());
   for (const Triangle& tri : mesh.Triangles)
   {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Common/Geometry.h"
+#include "Common/LargePages.h"
 
 #include <algorithm>
 #include <array>
@@ -97,13 +98,12 @@ public:
     }
   }
 
-  using Iterator = std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator;
+  using Iterator = LargeVector<std::pair<EdgeKey, std::uint32_t>>::const_iterator;
   Iterator Begin() const { return this->Entries.begin(); }
   Iterator End() const { return this->Entries.end(); }
 
   /// The (edge, triangle) pairs of one edge.
-  std::pair<std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator,
-    std::vector<std::pair<EdgeKey, std::uint32_t>>::const_iterator>
+  std::pair<Iterator, Iterator>
   Incident(std::uint32_t a, std::uint32_t b) const
   {
     const EdgeKey key = Key(a, b);
@@ -118,7 +118,7 @@ public:
   }
 
 private:
-  std::vector<std::pair<EdgeKey, std::uint32_t>> Entries;
+  LargeVector<std::pair<EdgeKey, std::uint32_t>> Entries;
 };
 
 MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles);

@@ -26,7 +26,7 @@ struct SurfaceDescription
   const SurfaceOracle& Oracle;
   SurfaceSample Sample;
   double SampleSpacing;
-  double NormalDeviation; ///< -1 when unknown (implicit surfaces)
+  std::function<double()> NormalDeviation; ///< empty when unknown (implicit surfaces)
   double Area;
   /// Whether S is known to be closed (asked only once refinement is done).
   std::function<bool()> ExpectClosed;
@@ -231,14 +231,15 @@ EpsilonAndCertificate Certify(const SurfaceDescription& surface, const ChewParam
   {
     result.Epsilon = parameters.Epsilon;
     result.Certificate = std::async(std::launch::async, [&surface, epsilon = parameters.Epsilon] {
-      return ChooseChewEpsilon(surface.Sample, surface.SampleSpacing, surface.NormalDeviation, epsilon, 1);
+      return ChooseChewEpsilon(surface.Sample, surface.SampleSpacing,
+        surface.NormalDeviation ? surface.NormalDeviation() : -1.0, epsilon, 1);
     });
     return result;
   }
   std::promise<LipschitzCertificate> chosen;
   result.Certificate = chosen.get_future();
-  LipschitzCertificate certificate =
-    ChooseChewEpsilon(surface.Sample, surface.SampleSpacing, surface.NormalDeviation, 0.0);
+  LipschitzCertificate certificate = ChooseChewEpsilon(surface.Sample, surface.SampleSpacing,
+    surface.NormalDeviation ? surface.NormalDeviation() : -1.0, 0.0);
   result.Epsilon = certificate.Epsilon;
   chosen.set_value(std::move(certificate));
   return result;
@@ -442,7 +443,7 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
   }
   // A surface crossing a cubic grid of spacing h cuts about 1.5 edges per h² of area.
   const double area = static_cast<double>(survey.Crossings) * spacing * spacing / 1.5;
-  SurfaceDescription surface{ oracle, std::move(sample), spacing, -1.0, area,
+  SurfaceDescription surface{ oracle, std::move(sample), spacing, {}, area,
     [cut = survey.CutsBounds] { return !cut; } };
   EpsilonAndCertificate certified = Certify(surface, parameters);
   // Two crossings of a dual edge closer than ε/4 may be missed: below the mesh's resolution.
@@ -510,7 +511,7 @@ ChewResult MeshTriangleSurface(
   // Joined on every path out, exceptions included (a future from std::async joins).
   const TriangleMeshOracle oracle(std::move(mesh));
   const double spacing = SampleSpacing(parameters, oracle.Bounds().Diagonal());
-  SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, oracle.NormalDeviation(),
+  SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, [&oracle] { return oracle.NormalDeviation(); },
     oracle.Area(), [&inputTopology] { return inputTopology.get().IsClosedManifold(); } };
   EpsilonAndCertificate certified = Certify(surface, parameters);
   ChewResult result = MeshSurface(surface, certified, parameters, progress, start);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
+#include "Common/LargePages.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <boost/container/small_vector.hpp>
 
@@ -352,9 +354,9 @@ private:
     return id;
   }
 
-  std::vector<Plane> Planes;
+  LargeVector<Plane> Planes;
   std::vector<std::uint32_t> Order;
-  std::vector<Node> Nodes;
+  LargeVector<Node> Nodes;
   double BoxMargin = 0.0;
 };
 } // namespace
@@ -364,9 +366,10 @@ struct TriangleMeshOracle::Internals
   /// The non-degenerate triangles, oriented, with their normals (the only copy: a
   /// first-touch page fault costs ~15 µs here, 5 MB of duplicates on the bunny ~20 ms).
   TriangleTree Tree;
+  std::vector<Triangle> Corners;       ///< per triangle of Tree: its vertex numbers
+  std::size_t PointCount = 0;
   std::vector<std::uint32_t> Labels;   ///< per triangle of Tree (empty: none given)
   Box3 Box;
-  double Deviation = 0.0;
   double TotalArea = 0.0;
 };
 
@@ -421,8 +424,9 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
     }
   }
 
-  const PointList<3> normals = TriangleNormals(mesh);
   s.Tree.Reserve(mesh.Triangles.size());
+  s.Corners.reserve(mesh.Triangles.size());
+  s.PointCount = mesh.Points.size();
   s.Labels.reserve(labels.size());
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
@@ -433,6 +437,7 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
       continue;
     }
     s.Tree.Add(mesh.Points[tri[0]], mesh.Points[tri[1]], mesh.Points[tri[2]]);
+    s.Corners.push_back(tri);
     if (!labels.empty())
     {
       s.Labels.push_back(labels[t]);
@@ -450,50 +455,45 @@ TriangleMeshOracle::TriangleMeshOracle(TriangleMesh mesh, std::vector<std::uint3
   // Dual edges are clipped to Bounds(): no segment end is farther from a triangle than its
   // diagonal (the scale of the filter's error bounds).
   s.Tree.Build(2.0 * s.Box.Diagonal() + s.Box.High.cwiseAbs().maxCoeff() + s.Box.Low.cwiseAbs().maxCoeff());
-
-  // Normal deviation between non-disjoint facets: all pairs around each vertex (the fans
-  // as one array, offsets per vertex).
-  std::vector<std::uint32_t> offset(mesh.Points.size() + 1, 0);
-  for (std::uint32_t t = 0; t < mesh.Triangles.size(); ++t)
-  {
-    if (normals[t].squaredNorm() > 0.0)
-    {
-      for (std::uint32_t v : mesh.Triangles[t])
-      {
-        ++offset[v + 1];
-      }
-    }
-  }
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  std::vector<std::uint32_t> fans(offset.back());
-  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-  for (std::uint32_t t = 0; t < mesh.Triangles.size(); ++t)
-  {
-    if (normals[t].squaredNorm() > 0.0)
-    {
-      for (std::uint32_t v : mesh.Triangles[t])
-      {
-        fans[fill[v]++] = t;
-      }
-    }
-  }
-  double minCos = 1.0;
-  for (std::size_t v = 0; v < mesh.Points.size(); ++v)
-  {
-    for (std::uint32_t i = offset[v]; i < offset[v + 1]; ++i)
-      for (std::uint32_t j = i + 1; j < offset[v + 1]; ++j)
-      {
-        minCos = std::min(minCos, normals[fans[i]].dot(normals[fans[j]]));
-      }
-  }
-  s.Deviation = std::acos(std::clamp(minCos, -1.0, 1.0));
 }
 
 TriangleMeshOracle::~TriangleMeshOracle() = default;
 
 double TriangleMeshOracle::NormalDeviation() const
 {
-  return this->Self->Deviation;
+  // All pairs of triangles around each vertex (the fans as one array, offsets per vertex).
+  const Internals& s = *this->Self;
+  std::vector<std::uint32_t> offset(s.PointCount + 1, 0);
+  for (const Triangle& tri : s.Corners)
+  {
+    for (std::uint32_t v : tri)
+    {
+      ++offset[v + 1];
+    }
+  }
+  std::partial_sum(offset.begin(), offset.end(), offset.begin());
+  std::vector<std::uint32_t> fans(offset.back());
+  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (std::uint32_t t = 0; t < s.Corners.size(); ++t)
+  {
+    if (s.Tree.Normal(t).squaredNorm() > 0.0)
+    {
+      for (std::uint32_t v : s.Corners[t])
+      {
+        fans[fill[v]++] = t;
+      }
+    }
+  }
+  double minCos = 1.0;
+  for (std::size_t v = 0; v < s.PointCount; ++v)
+  {
+    for (std::uint32_t i = offset[v]; i < fill[v]; ++i)
+      for (std::uint32_t j = i + 1; j < fill[v]; ++j)
+      {
+        minCos = std::min(minCos, s.Tree.Normal(fans[i]).dot(s.Tree.Normal(fans[j])));
+      }
+  }
+  return std::acos(std::clamp(minCos, -1.0, 1.0));
 }
 double TriangleMeshOracle::Area() const
 {

@@ -24,7 +24,8 @@ public:
   ~TriangleMeshOracle() override;
 
   /// Largest angle between the normals of two triangles that share a vertex (radians):
-  /// the normal deviation of Theorem 3.3 (ii).
+  /// the normal deviation of Theorem 3.3 (ii). Computed on each call (a pass over the
+  /// vertices' fans: only the Chew mesher's certificate asks), safe beside other queries.
   double NormalDeviation() const;
   double Area() const;
   double SquaredDistance(const Vec3& p) const;
