@@ -50,17 +50,19 @@ double SquaredDistanceToBox(const Vec<D>& p, const Vec<D>& low, const Vec<D>& hi
 }
 
 /// The split of a k-d tree node: order[begin, end) partitioned at its middle along the
-/// longest side of the box [low, high] by position(id) (a Vec<D>); returns the middle. The
+/// longest side of the box [low, high] by position(item) (a Vec<D>); returns the middle.
+/// The items are ids (position looks them up) or records that carry their position. The
 /// trees over samples and triangles are balanced by it (their stacks are bounded by depth).
-template <int D, class Position>
-std::uint32_t SplitAtMedian(std::vector<std::uint32_t>& order, std::uint32_t begin, std::uint32_t end,
+template <int D, class Items, class Position>
+std::uint32_t SplitAtMedian(Items& order, std::uint32_t begin, std::uint32_t end,
   const Vec<D>& low, const Vec<D>& high, Position&& position)
 {
+  using Item = typename Items::value_type;
   int axis = 0;
   (high - low).maxCoeff(&axis);
   const std::uint32_t middle = begin + (end - begin) / 2;
   std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
-    [&](std::uint32_t a, std::uint32_t b) { return position(a)[axis] < position(b)[axis]; });
+    [&](const Item& a, const Item& b) { return position(a)[axis] < position(b)[axis]; });
   return middle;
 }
 

@@ -73,16 +73,23 @@ public:
       this->Order[k] = k;
     }
     this->BoxMargin = 1e-9 * scale;
-    PointList<3> centroids;
-    centroids.reserve(this->Planes.size());
-    for (const Plane& plane : this->Planes)
+    // The centroids travel with their triangle numbers, so the median splits read them in
+    // order rather than through Order (same comparisons, same swaps: the same tree).
+    LargeVector<Item> items;
+    items.reserve(this->Planes.size());
+    for (std::uint32_t t = 0; t < this->Planes.size(); ++t)
     {
-      centroids.push_back((plane.Vertices[0] + plane.Vertices[1] + plane.Vertices[2]) / 3.0);
+      const Plane& plane = this->Planes[t];
+      items.push_back({ (plane.Vertices[0] + plane.Vertices[1] + plane.Vertices[2]) / 3.0, t });
     }
-    if (!this->Order.empty())
+    if (!items.empty())
     {
-      this->Nodes.reserve(2 * this->Order.size() / LeafSize + 2);
-      this->Build(centroids, 0, static_cast<std::uint32_t>(this->Order.size()));
+      this->Nodes.reserve(2 * items.size() / LeafSize + 2);
+      this->Build(items, 0, static_cast<std::uint32_t>(items.size()));
+    }
+    for (std::uint32_t k = 0; k < items.size(); ++k)
+    {
+      this->Order[k] = items[k].Triangle;
     }
   }
 
@@ -313,9 +320,15 @@ private:
     return true;
   }
 
+  struct Item
+  {
+    Vec3 Centroid;
+    std::uint32_t Triangle;
+  };
+
   /// Median split on the longest axis of the centroids' box; a node's box from its
   /// children's (leaves: their triangles'), so each level costs one pass over centroids.
-  std::int32_t Build(const PointList<3>& centroids, std::uint32_t begin, std::uint32_t end)
+  std::int32_t Build(LargeVector<Item>& items, std::uint32_t begin, std::uint32_t end)
   {
     const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
     this->Nodes.emplace_back();
@@ -327,7 +340,7 @@ private:
     {
       for (std::uint32_t k = begin; k < end; ++k)
       {
-        for (const Vec3& v : this->Planes[this->Order[k]].Vertices)
+        for (const Vec3& v : this->Planes[items[k].Triangle].Vertices)
         {
           low = low.cwiseMin(v);
           high = high.cwiseMax(v);
@@ -339,13 +352,13 @@ private:
     }
     for (std::uint32_t k = begin; k < end; ++k)
     {
-      low = low.cwiseMin(centroids[this->Order[k]]);
-      high = high.cwiseMax(centroids[this->Order[k]]);
+      low = low.cwiseMin(items[k].Centroid);
+      high = high.cwiseMax(items[k].Centroid);
     }
-    const std::uint32_t middle = SplitAtMedian<3>(
-      this->Order, begin, end, low, high, [&](std::uint32_t t) -> const Vec3& { return centroids[t]; });
-    const std::int32_t left = this->Build(centroids, begin, middle);
-    const std::int32_t right = this->Build(centroids, middle, end);
+    const std::uint32_t middle =
+      SplitAtMedian<3>(items, begin, end, low, high, [](const Item& item) -> const Vec3& { return item.Centroid; });
+    const std::int32_t left = this->Build(items, begin, middle);
+    const std::int32_t right = this->Build(items, middle, end);
     Node& node = this->Nodes[id];
     node.Left = left;
     node.Right = right;
