@@ -6,6 +6,7 @@
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <future>
 #include <cmath>
@@ -245,6 +246,45 @@ EpsilonAndCertificate Certify(const SurfaceDescription& surface, const ChewParam
   return result;
 }
 
+/// An input mesh's topology, computed once by the first thread that claims it.
+class InputTopology
+{
+public:
+  explicit InputTopology(const TriangleMesh& mesh)
+    : Mesh(mesh)
+    , Result(this->Found.get_future().share())
+  {
+  }
+  /// Computes the topology unless another thread has claimed it.
+  void Claim()
+  {
+    if (this->Claimed.exchange(true))
+    {
+      return;
+    }
+    try
+    {
+      this->Found.set_value(AnalyzeTopology(this->Mesh.Triangles));
+    }
+    catch (...)
+    {
+      this->Found.set_exception(std::current_exception());
+    }
+  }
+  /// Claims it, or waits for the thread that did.
+  const MeshTopology& Get()
+  {
+    this->Claim();
+    return this->Result.get();
+  }
+
+private:
+  const TriangleMesh& Mesh;
+  std::atomic<bool> Claimed{ false };
+  std::promise<MeshTopology> Found;
+  std::shared_future<MeshTopology> Result;
+};
+
 using Clock = std::chrono::steady_clock;
 
 ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate& certified,
@@ -339,12 +379,11 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
   // restricted edges with one or three facets. As CGAL's Manifold_tag does, the facets on
   // such edges of a surface known to be closed are then refined too, and Chew's loop runs
   // again; a bounded number of rounds.
-  for (int round = 0; round < 16 && !result.Certificate.PointCapReached && surface.ExpectClosed &&
-       surface.ExpectClosed();
-       ++round)
+  for (int round = 0; round < 16 && !result.Certificate.PointCapReached && surface.ExpectClosed; ++round)
   {
+    // Closedness asked only when it matters (on a mesh input, its topology).
     const auto onBadEdges = FacetsOnBadEdges(engine);
-    if (onBadEdges.empty())
+    if (onBadEdges.empty() || !surface.ExpectClosed())
     {
       break;
     }
@@ -492,31 +531,24 @@ ChewResult MeshTriangleSurface(
   {
     p = frame.ToNormalized(p);
   }
-  // The input checks run beside the meshing, on the other core, one after the other (two
-  // threads would take turns with the meshing on two cores): the topology first (the
-  // manifold repair asks whether the input is closed), then the self-intersection test.
-  std::promise<MeshTopology> topologyFound;
-  std::shared_future<MeshTopology> inputTopology = topologyFound.get_future().share();
-  std::future<std::size_t> inputIntersections = std::async(std::launch::async, [&inputMesh, &topologyFound] {
-    try
-    {
-      topologyFound.set_value(AnalyzeTopology(inputMesh.Triangles));
-    }
-    catch (...)
-    {
-      topologyFound.set_exception(std::current_exception());
-    }
-    return CountSelfIntersections(inputMesh);
+  // The input checks: the self-intersection test on the other core, beside the meshing;
+  // the topology (the manifold repair asks whether the input is closed, rarely) by
+  // whichever thread is free first — the test's after it, or the meshing's once done.
+  InputTopology checks(inputMesh);
+  std::future<std::size_t> inputIntersections = std::async(std::launch::async, [&inputMesh, &checks] {
+    const std::size_t count = CountSelfIntersections(inputMesh);
+    checks.Claim();
+    return count;
   });
   // Joined on every path out, exceptions included (a future from std::async joins).
   const TriangleMeshOracle oracle(std::move(mesh));
   const double spacing = SampleSpacing(parameters, oracle.Bounds().Diagonal());
   SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, [&oracle] { return oracle.NormalDeviation(); },
-    oracle.Area(), [&inputTopology] { return inputTopology.get().IsClosedManifold(); } };
+    oracle.Area(), [&checks] { return checks.Get().IsClosedManifold(); } };
   EpsilonAndCertificate certified = Certify(surface, parameters);
   ChewResult result = MeshSurface(surface, certified, parameters, progress, start);
   std::vector<std::string> warnings;
-  const MeshTopology& topology = inputTopology.get();
+  const MeshTopology& topology = checks.Get();
   if (!topology.IsClosedManifold())
   {
     std::ostringstream message;
