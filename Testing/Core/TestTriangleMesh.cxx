@@ -135,20 +135,23 @@ TEST(OrientConsistently, FlippedTrianglesOfTwoCubesAgreeAgain)
   }
 }
 
-TEST(OrientConsistently, FinAndDegenerateTriangleJoinTheirComponent)
+TEST(OrientConsistently, FlippedCubeWithAFinAndADegenerateTriangle)
 {
-  // A non-manifold edge (the fin) and a degenerate triangle on a cube edge connect, but
-  // flip nothing: the consistently oriented cube stays as it is. (A triangle first reached
-  // across such an edge is not oriented from it, nor later: flipped cube triangles next to
-  // a non-manifold edge can stay flipped.)
+  // A non-manifold edge (the fin) and a degenerate triangle on another cube edge join the
+  // fin and that triangle to the cube's component, but orientation does not spread across
+  // them: the cube, every other triangle flipped, must agree again across its own edges.
   std::vector<Triangle> triangles = test::CubeWithFin().Triangles;
   const std::size_t cubeTriangles = test::UnitCube().Triangles.size();
   const Triangle edge = triangles[5];
   triangles.push_back({ edge[0], edge[1], edge[0] });
-  const std::vector<Triangle> before = triangles;
+  for (std::size_t t = 1; t < cubeTriangles; t += 2)
+  {
+    std::swap(triangles[t][0], triangles[t][1]);
+  }
   std::vector<std::uint32_t> component;
   OrientConsistently(triangles, component);
-  EXPECT_TRUE(std::equal(before.begin(), before.begin() + static_cast<std::ptrdiff_t>(cubeTriangles), triangles.begin()));
+  const std::vector<Triangle> cube(triangles.begin(), triangles.begin() + static_cast<std::ptrdiff_t>(cubeTriangles));
+  EXPECT_TRUE(NeighboursAgree(cube));
   ASSERT_EQ(component.size(), triangles.size());
   for (std::uint32_t c : component)
   {

@@ -219,18 +219,23 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
     return count;
   };
 
+  // Orientation spreads across manifold edges only: a triangle reached first across an
+  // edge of three or more would be claimed without being oriented, and its flipped
+  // neighbours then left as they are. Regions that meet at such edges are joined into one
+  // component afterwards (numbered, as before, in the order of their first triangle).
   const std::uint32_t unset = ~0u;
-  component.assign(triangles.size(), unset);
+  std::vector<std::uint32_t> region(triangles.size(), unset);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> joined; // across non-manifold edges
   bool orientable = true;
   std::vector<std::uint32_t> stack;
-  std::uint32_t next = 0;
+  std::uint32_t regions = 0;
   for (std::uint32_t seed = 0; seed < triangles.size(); ++seed)
   {
-    if (component[seed] != unset)
+    if (region[seed] != unset)
     {
       continue;
     }
-    component[seed] = next;
+    region[seed] = regions;
     stack.assign(1, seed);
     while (!stack.empty())
     {
@@ -245,7 +250,7 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
         }
         const EdgeKey key = EdgeIndex::Key(a, b);
         // The triangles on the edge, each once per side on it (as an edge list lists them).
-        boost::container::small_vector<std::pair<std::uint32_t, int>, 8> onEdge;
+        boost::container::small_vector<std::uint32_t, 8> onEdge;
         std::size_t incidentCount = 0;
         for (std::uint32_t k = offset[a]; k < offset[a + 1]; ++k)
         {
@@ -258,36 +263,54 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
           // Two distinct corners of a triangle are a side of it; a degenerate one (a, b, a)
           // has that side twice.
           const bool degenerate = other[0] == other[1] || other[1] == other[2] || other[2] == other[0];
-          const int copies = degenerate ? sidesOn(u, key) : 1;
-          incidentCount += static_cast<std::size_t>(copies);
+          incidentCount += degenerate ? static_cast<std::size_t>(sidesOn(u, key)) : 1;
           if (u != t)
           {
-            onEdge.emplace_back(u, copies);
+            onEdge.push_back(u);
           }
         }
-        for (const auto& [u, copies] : onEdge)
+        for (const std::uint32_t u : onEdge)
         {
-          for (int copy = 0; copy < copies; ++copy)
+          if (incidentCount != 2)
           {
-            if (component[u] == unset)
+            joined.emplace_back(t, u);
+          }
+          else if (region[u] == unset)
+          {
+            region[u] = regions;
+            // Across a manifold edge the neighbour must run b->a; flip it otherwise.
+            if (Direction(triangles[u], a, b) == 1)
             {
-              component[u] = next;
-              // Across a manifold edge the neighbour must run b->a; flip it otherwise.
-              if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
-              {
-                std::swap(triangles[u][0], triangles[u][1]);
-              }
-              stack.push_back(u);
+              std::swap(triangles[u][0], triangles[u][1]);
             }
-            else if (incidentCount == 2 && Direction(triangles[u], a, b) == 1)
-            {
-              orientable = false;
-            }
+            stack.push_back(u);
+          }
+          else if (Direction(triangles[u], a, b) == 1)
+          {
+            orientable = false;
           }
         }
       }
     }
-    ++next;
+    ++regions;
+  }
+  std::vector<std::uint32_t> parent(regions);
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (const auto& [t, u] : joined)
+  {
+    parent[FindRoot(parent, region[t])] = FindRoot(parent, region[u]);
+  }
+  std::vector<std::uint32_t> number(regions, unset);
+  std::uint32_t components = 0;
+  component.resize(triangles.size());
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  {
+    std::uint32_t& id = number[FindRoot(parent, region[t])];
+    if (id == unset)
+    {
+      id = components++;
+    }
+    component[t] = id;
   }
   return orientable;
 }
