@@ -96,4 +96,47 @@ void ParallelFor(std::size_t n, const std::function<void(std::size_t)>& body,
     throw Aborted{};
   }
 }
+
+BackgroundQueue::BackgroundQueue()
+  : Worker([this] { this->Run(); })
+{
+}
+
+BackgroundQueue::~BackgroundQueue()
+{
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Stopping = true;
+  }
+  this->Wake.notify_one();
+  this->Worker.join();
+}
+
+void BackgroundQueue::Push(std::function<void()> job)
+{
+  {
+    std::lock_guard<std::mutex> lock(this->Mutex);
+    this->Jobs.push_back(std::move(job));
+  }
+  this->Wake.notify_one();
+}
+
+void BackgroundQueue::Run()
+{
+  for (;;)
+  {
+    std::function<void()> job;
+    {
+      std::unique_lock<std::mutex> lock(this->Mutex);
+      this->Wake.wait(lock, [this] { return this->Stopping || !this->Jobs.empty(); });
+      if (this->Jobs.empty())
+      {
+        return; // stopping, and nothing left
+      }
+      job = std::move(this->Jobs.front());
+      this->Jobs.pop_front();
+    }
+    job(); // a packaged task: exceptions go to its future
+  }
+}
 } // namespace faithful

@@ -4,11 +4,13 @@
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 #include "RestrictedDelaunay/RefinementEngine.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
+#include "Common/Parallel.h"
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <future>
+#include <optional>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -213,14 +215,15 @@ double SampleSpacing(const ChewParameters& parameters, double diagonal)
 
 /// ε and the certificate behind it. A chosen ε waits for the Lipschitz estimate (on every
 /// core); a given ε does not need it: the estimate only reports on that ε, so it runs on
-/// the other core beside the refinement.
+/// the other core beside the refinement (the helper's next task).
 struct EpsilonAndCertificate
 {
   double Epsilon = 0.0;
   std::future<LipschitzCertificate> Certificate;
 };
 
-EpsilonAndCertificate Certify(const SurfaceDescription& surface, const ChewParameters& parameters)
+EpsilonAndCertificate Certify(
+  const SurfaceDescription& surface, const ChewParameters& parameters, BackgroundQueue& helper)
 {
   if (surface.Sample.Points.size() < 4)
   {
@@ -231,7 +234,7 @@ EpsilonAndCertificate Certify(const SurfaceDescription& surface, const ChewParam
   if (parameters.Epsilon > 0.0)
   {
     result.Epsilon = parameters.Epsilon;
-    result.Certificate = std::async(std::launch::async, [&surface, epsilon = parameters.Epsilon] {
+    result.Certificate = helper.Submit([&surface, epsilon = parameters.Epsilon] {
       return ChooseChewEpsilon(surface.Sample, surface.SampleSpacing,
         surface.NormalDeviation ? surface.NormalDeviation() : -1.0, epsilon, 1);
     });
@@ -484,7 +487,8 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
   const double area = static_cast<double>(survey.Crossings) * spacing * spacing / 1.5;
   SurfaceDescription surface{ oracle, std::move(sample), spacing, {}, area,
     [cut = survey.CutsBounds] { return !cut; } };
-  EpsilonAndCertificate certified = Certify(surface, parameters);
+  BackgroundQueue helper; // after what its tasks read: its destructor finishes them first
+  EpsilonAndCertificate certified = Certify(surface, parameters, helper);
   // Two crossings of a dual edge closer than ε/4 may be missed: below the mesh's resolution.
   oracle.SetMarchingStep(certified.Epsilon / 4.0);
   oracle.SetPrecision(1e-6 * certified.Epsilon);
@@ -531,22 +535,23 @@ ChewResult MeshTriangleSurface(
   {
     p = frame.ToNormalized(p);
   }
-  // The input checks: the self-intersection test on the other core, beside the meshing;
-  // the topology (the manifold repair asks whether the input is closed, rarely) by
-  // whichever thread is free first — the test's after it, or the meshing's once done.
+  // The input checks go to the helper thread, beside the meshing: the self-intersection
+  // test first, then (after the certificate) the topology, which whichever thread is free
+  // first computes — the manifold repair asks whether the input is closed, rarely.
   InputTopology checks(inputMesh);
-  std::future<std::size_t> inputIntersections = std::async(std::launch::async, [&inputMesh, &checks] {
-    const std::size_t count = CountSelfIntersections(inputMesh);
-    checks.Claim();
-    return count;
-  });
-  // Joined on every path out, exceptions included (a future from std::async joins).
-  const TriangleMeshOracle oracle(std::move(mesh));
-  const double spacing = SampleSpacing(parameters, oracle.Bounds().Diagonal());
-  SurfaceDescription surface{ oracle, oracle.Sample(spacing), spacing, [&oracle] { return oracle.NormalDeviation(); },
-    oracle.Area(), [&checks] { return checks.Get().IsClosedManifold(); } };
-  EpsilonAndCertificate certified = Certify(surface, parameters);
-  ChewResult result = MeshSurface(surface, certified, parameters, progress, start);
+  std::optional<TriangleMeshOracle> oracle;
+  std::optional<SurfaceDescription> surface;
+  BackgroundQueue helper; // after what its tasks read: its destructor finishes them first
+  std::future<std::size_t> inputIntersections =
+    helper.Submit([&inputMesh] { return CountSelfIntersections(inputMesh); });
+  oracle.emplace(std::move(mesh));
+  const double spacing = SampleSpacing(parameters, oracle->Bounds().Diagonal());
+  surface.emplace(SurfaceDescription{ *oracle, oracle->Sample(spacing), spacing,
+    [&oracle] { return oracle->NormalDeviation(); }, oracle->Area(),
+    [&checks] { return checks.Get().IsClosedManifold(); } });
+  EpsilonAndCertificate certified = Certify(*surface, parameters, helper);
+  helper.Submit([&checks] { checks.Claim(); });
+  ChewResult result = MeshSurface(*surface, certified, parameters, progress, start);
   std::vector<std::string> warnings;
   const MeshTopology& topology = checks.Get();
   if (!topology.IsClosedManifold())
