@@ -118,8 +118,73 @@ public:
     best = std::sqrt(squared);
   }
 
+  /// Lowers best to the smallest distance between two samples whose normals deviate by
+  /// more than theta, if smaller: the minimum of Query over every sample, found by
+  /// descending pairs of nodes at once. A pair is dropped when its boxes are at least best
+  /// apart or when every normal of one is within theta of every normal of the other, so a
+  /// smooth stretch is dismissed for all of its samples together, and each pair of
+  /// samples is looked at once, not from both ends.
+  void ClosestDeviatingPair(double cosTheta, double sinTheta, double& best) const
+  {
+    if (this->Nodes.empty())
+    {
+      return;
+    }
+    double squared = best * best;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> stack{ { 0u, 0u } };
+    while (!stack.empty())
+    {
+      const auto [a, b] = stack.back();
+      stack.pop_back();
+      const Node& na = this->Nodes[a];
+      const Node& nb = this->Nodes[b];
+      if ((a != b && BoxGap(na, nb) >= squared) || ConesWithin(na, nb, cosTheta, sinTheta))
+      {
+        continue;
+      }
+      if (na.Left < 0 && nb.Left < 0)
+      {
+        for (std::uint32_t i = na.Begin; i < na.End; ++i)
+        {
+          const std::uint32_t p = this->Order[i];
+          for (std::uint32_t j = a == b ? i + 1 : nb.Begin; j < nb.End; ++j)
+          {
+            const std::uint32_t q = this->Order[j];
+            const double d = (this->Points[q] - this->Points[p]).squaredNorm();
+            if (d < squared && this->Normals[p].dot(this->Normals[q]) < cosTheta)
+            {
+              squared = d;
+            }
+          }
+        }
+        continue;
+      }
+      if (a == b)
+      {
+        stack.emplace_back(na.Left, na.Right);
+        stack.emplace_back(na.Right, na.Right);
+        stack.emplace_back(na.Left, na.Left);
+        continue;
+      }
+      // Split the larger node (a leaf is never split).
+      const bool splitA = nb.Left < 0 || (na.Left >= 0 && na.End - na.Begin >= nb.End - nb.Begin);
+      if (splitA)
+      {
+        stack.emplace_back(na.Right, b);
+        stack.emplace_back(na.Left, b);
+      }
+      else
+      {
+        stack.emplace_back(a, nb.Right);
+        stack.emplace_back(a, nb.Left);
+      }
+    }
+    best = std::min(best, std::sqrt(squared));
+  }
+
 private:
   static constexpr std::uint32_t LeafSize = 8;
+
   struct Node
   {
     Vec3 Low, High;
@@ -128,6 +193,24 @@ private:
     std::uint32_t Begin, End;
     std::int32_t Left = -1, Right = -1;
   };
+
+  static double BoxGap(const Node& a, const Node& b)
+  {
+    return (a.Low - b.High).cwiseMax(b.Low - a.High).cwiseMax(0.0).squaredNorm();
+  }
+
+  /// Every normal of a within theta of every normal of b: angle(axes) + both spreads <=
+  /// theta (with a margin against rounding; the spreads are rounded outward already).
+  static bool ConesWithin(const Node& a, const Node& b, double cosTheta, double sinTheta)
+  {
+    const double cosSum = a.CosSpread * b.CosSpread - a.SinSpread * b.SinSpread;
+    const double sinSum = a.SinSpread * b.CosSpread + a.CosSpread * b.SinSpread;
+    if (cosSum < cosTheta || sinSum < 0.0)
+    {
+      return false; // the spreads alone exceed theta (or pass pi)
+    }
+    return a.Axis.dot(b.Axis) >= cosTheta * cosSum + sinTheta * sinSum + 1e-12;
+  }
 
   /// Every normal of the node within θ of n: angle(n, axis) + spread <= θ, that is
   /// n·axis >= cos(θ - spread) (only when spread <= θ).
@@ -221,6 +304,13 @@ double LipschitzRadius(const NormalConeTree& tree, const SurfaceSample& sample, 
   std::size_t done = 0;
   for (std::size_t subset = std::min<std::size_t>(n, 2000);;)
   {
+    if (subset == n && done > 0)
+    {
+      // The whole sample after all (every sample near the minimum, as on a sphere): the
+      // closest deviating pair, the same minimum, for less work than the remaining queries.
+      tree.ClosestDeviatingPair(cosTheta, sinTheta, best);
+      break;
+    }
     // Both cores: the minimum over a subset does not depend on the order of its queries
     // (a shared radius that only shrinks merely prunes the searches).
     std::atomic<double> shared{ best };
