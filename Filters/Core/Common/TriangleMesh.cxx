@@ -104,31 +104,12 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
   // vertex) are connected. Count link components per vertex with a union-find on triangles.
   // Fans as one array (vertex -> its triangles), links on the stack: a map and vectors per
   // vertex cost more than the rest of this function.
-  std::vector<std::uint32_t> fanStart(used.size() + 1, 0u);
-  for (const Triangle& t : triangles)
-  {
-    for (std::uint32_t v : t)
-    {
-      ++fanStart[v + 1];
-    }
-  }
-  std::partial_sum(fanStart.begin(), fanStart.end(), fanStart.begin());
-  std::vector<std::uint32_t> fans(fanStart.back());
-  {
-    std::vector<std::uint32_t> next(fanStart.begin(), fanStart.end() - 1);
-    for (std::uint32_t t = 0; t < triangles.size(); ++t)
-    {
-      for (std::uint32_t v : triangles[t])
-      {
-        fans[next[v]++] = t;
-      }
-    }
-  }
+  const VertexFans fans(triangles, used.size(), [](std::uint32_t, int) { return true; });
   boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 32> byNeighbour;
   boost::container::small_vector<std::uint32_t, 16> parent;
-  for (std::uint32_t v = 0; v + 1 < fanStart.size(); ++v)
+  for (std::uint32_t v = 0; v < used.size(); ++v)
   {
-    const std::uint32_t begin = fanStart[v], size = fanStart[v + 1] - begin;
+    const std::uint32_t begin = fans.Start[v], size = fans.Start[v + 1] - begin;
     if (size < 2)
     {
       continue;
@@ -137,7 +118,7 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
     byNeighbour.clear();
     for (std::uint32_t i = 0; i < size; ++i)
     {
-      for (std::uint32_t w : triangles[fans[begin + i]])
+      for (std::uint32_t w : triangles[fans.Triangles[begin + i]])
       {
         if (w != v)
         {
@@ -182,32 +163,11 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
   {
     vertices = std::max(vertices, std::max({ tri[0], tri[1], tri[2] }) + 1);
   }
-  auto firstCorner = [](const Triangle& tri, int i) {
+  // A triangle that repeats a vertex is in that vertex's fan once.
+  const VertexFans fans(triangles, vertices, [&triangles](std::uint32_t t, int i) {
+    const Triangle& tri = triangles[t];
     return (i < 1 || tri[i] != tri[0]) && (i < 2 || tri[i] != tri[1]);
-  };
-  std::vector<std::uint32_t> offset(static_cast<std::size_t>(vertices) + 1, 0);
-  for (const Triangle& tri : triangles)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      offset[tri[i] + 1] += firstCorner(tri, i) ? 1 : 0;
-    }
-  }
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  std::vector<std::uint32_t> fans(offset.back());
-  {
-    std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-    for (std::uint32_t t = 0; t < triangles.size(); ++t)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        if (firstCorner(triangles[t], i))
-        {
-          fans[fill[triangles[t][i]]++] = t;
-        }
-      }
-    }
-  }
+  });
   // How many sides of triangle u are the edge `key` (2 for a degenerate a, b, a).
   auto sidesOn = [&](std::uint32_t u, EdgeKey key) {
     const Triangle& tri = triangles[u];
@@ -252,9 +212,9 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
         // The triangles on the edge, each once per side on it (as an edge list lists them).
         boost::container::small_vector<std::uint32_t, 8> onEdge;
         std::size_t incidentCount = 0;
-        for (std::uint32_t k = offset[a]; k < offset[a + 1]; ++k)
+        for (std::uint32_t k = fans.Start[a]; k < fans.Start[a + 1]; ++k)
         {
-          const std::uint32_t u = fans[k];
+          const std::uint32_t u = fans.Triangles[k];
           const Triangle& other = triangles[u];
           if (other[0] != b && other[1] != b && other[2] != b)
           {

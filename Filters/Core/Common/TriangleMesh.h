@@ -34,6 +34,45 @@ std::uint32_t FindRoot(Parents& parent, std::uint32_t x)
   return x;
 }
 
+/// Each vertex's triangles as one array, ascending (a counting sort): the triangles of
+/// vertex v are Triangles[Start[v], Start[v + 1]). include(t, i) says whether corner i of
+/// triangle t puts t into that corner's fan (every corner, the first of repeated ones, only
+/// some triangles...).
+struct VertexFans
+{
+  std::vector<std::uint32_t> Start;
+  std::vector<std::uint32_t> Triangles;
+
+  template <class Include>
+  VertexFans(const std::vector<Triangle>& triangles, std::size_t vertexCount, Include&& include)
+    : Start(vertexCount + 1, 0u)
+  {
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        this->Start[triangles[t][i] + 1] += include(t, i) ? 1u : 0u;
+      }
+    }
+    for (std::size_t v = 0; v < vertexCount; ++v)
+    {
+      this->Start[v + 1] += this->Start[v];
+    }
+    this->Triangles.resize(this->Start.back());
+    std::vector<std::uint32_t> next(this->Start.begin(), this->Start.end() - 1);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        if (include(t, i))
+        {
+          this->Triangles[next[triangles[t][i]]++] = t;
+        }
+      }
+    }
+  }
+};
+
 struct MeshTopology
 {
   std::size_t Vertices = 0;  ///< vertices used by at least one triangle

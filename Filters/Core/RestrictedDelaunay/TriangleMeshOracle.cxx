@@ -474,36 +474,17 @@ TriangleMeshOracle::~TriangleMeshOracle() = default;
 
 double TriangleMeshOracle::NormalDeviation() const
 {
-  // All pairs of triangles around each vertex (the fans as one array, offsets per vertex).
+  // All pairs of triangles (with a normal) around each vertex.
   const Internals& s = *this->Self;
-  std::vector<std::uint32_t> offset(s.PointCount + 1, 0);
-  for (const Triangle& tri : s.Corners)
-  {
-    for (std::uint32_t v : tri)
-    {
-      ++offset[v + 1];
-    }
-  }
-  std::partial_sum(offset.begin(), offset.end(), offset.begin());
-  std::vector<std::uint32_t> fans(offset.back());
-  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
-  for (std::uint32_t t = 0; t < s.Corners.size(); ++t)
-  {
-    if (s.Tree.Normal(t).squaredNorm() > 0.0)
-    {
-      for (std::uint32_t v : s.Corners[t])
-      {
-        fans[fill[v]++] = t;
-      }
-    }
-  }
+  const VertexFans fans(
+    s.Corners, s.PointCount, [&s](std::uint32_t t, int) { return s.Tree.Normal(t).squaredNorm() > 0.0; });
   double minCos = 1.0;
   for (std::size_t v = 0; v < s.PointCount; ++v)
   {
-    for (std::uint32_t i = offset[v]; i < fill[v]; ++i)
-      for (std::uint32_t j = i + 1; j < fill[v]; ++j)
+    for (std::uint32_t i = fans.Start[v]; i < fans.Start[v + 1]; ++i)
+      for (std::uint32_t j = i + 1; j < fans.Start[v + 1]; ++j)
       {
-        minCos = std::min(minCos, s.Tree.Normal(fans[i]).dot(s.Tree.Normal(fans[j])));
+        minCos = std::min(minCos, s.Tree.Normal(fans.Triangles[i]).dot(s.Tree.Normal(fans.Triangles[j])));
       }
   }
   return std::acos(std::clamp(minCos, -1.0, 1.0));
