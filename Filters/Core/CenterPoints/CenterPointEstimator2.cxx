@@ -97,22 +97,89 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   thread_local PointList<2> candidates;
   thread_local PointList<2> frame;
   index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates);
-  frame.clear();
+  // In buckets of their normal coordinate a (x in the frame), lowest first. A sample in
+  // the slab tilted by theta projects on its direction within (a -+ half |sin theta|) /
+  // cos theta, so the scans for the highest and the lowest projection stop at the first
+  // bucket that cannot improve them: the extent is the full scan's, to the bit.
+  thread_local std::vector<std::uint32_t> bucketOf;
+  thread_local std::vector<std::uint32_t> bucketBegin;
+  thread_local std::vector<double> bucketLowA;
+  thread_local std::vector<double> bucketHighA;
+  double aLow = std::numeric_limits<double>::infinity();
+  double aHigh = -aLow;
   for (const Vec2& p : candidates)
   {
-    frame.emplace_back((p - s).dot(n), (p - s).dot(t));
+    const double a = (p - s).dot(n);
+    aLow = std::min(aLow, a);
+    aHigh = std::max(aHigh, a);
   }
+  const std::size_t buckets =
+    std::clamp<std::size_t>(candidates.size() / 8, 1, 256);
+  const double bucketScale = aHigh > aLow ? buckets / (aHigh - aLow) : 0.0;
+  bucketOf.resize(candidates.size());
+  bucketBegin.assign(buckets + 1, 0);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    const double a = (candidates[i] - s).dot(n);
+    const auto k = std::min<std::size_t>(buckets - 1, static_cast<std::size_t>((a - aLow) * bucketScale));
+    bucketOf[i] = static_cast<std::uint32_t>(k);
+    ++bucketBegin[k + 1];
+  }
+  for (std::size_t k = 0; k < buckets; ++k)
+  {
+    bucketBegin[k + 1] += bucketBegin[k];
+  }
+  frame.resize(candidates.size());
+  bucketLowA.assign(buckets, std::numeric_limits<double>::infinity());
+  bucketHighA.assign(buckets, -std::numeric_limits<double>::infinity());
+  {
+    thread_local std::vector<std::uint32_t> fill;
+    fill.assign(bucketBegin.begin(), bucketBegin.end() - 1);
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+      const Vec2& p = candidates[i];
+      const std::uint32_t k = bucketOf[i];
+      const Vec2 q((p - s).dot(n), (p - s).dot(t));
+      frame[fill[k]++] = q;
+      bucketLowA[k] = std::min(bucketLowA[k], q.x());
+      bucketHighA[k] = std::max(bucketHighA[k], q.x());
+    }
+  }
+  // Covers the rounding of the projections against that of the bound.
+  const double margin = 1e-12 * (std::abs(aLow) + std::abs(aHigh) + half);
   auto extent = [&](double theta) {
     const double c = std::cos(theta);
     const double sn = std::sin(theta);
+    const double spread = half * std::abs(sn);
     HullTree2::Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
-    for (const Vec2& q : frame)
+    for (std::size_t k = buckets; k-- > 0;)
     {
-      if (std::abs(q.y() * c - q.x() * sn) <= half)
+      if ((bucketHighA[k] + spread) / c + margin < e.High)
       {
-        const double along = q.x() * c + q.y() * sn;
-        e.Low = std::min(e.Low, along);
-        e.High = std::max(e.High, along);
+        break;
+      }
+      for (std::uint32_t i = bucketBegin[k]; i < bucketBegin[k + 1]; ++i)
+      {
+        const Vec2& q = frame[i];
+        if (std::abs(q.y() * c - q.x() * sn) <= half)
+        {
+          e.High = std::max(e.High, q.x() * c + q.y() * sn);
+        }
+      }
+    }
+    for (std::size_t k = 0; k < buckets; ++k)
+    {
+      if ((bucketLowA[k] - spread) / c - margin > e.Low)
+      {
+        break;
+      }
+      for (std::uint32_t i = bucketBegin[k]; i < bucketBegin[k + 1]; ++i)
+      {
+        const Vec2& q = frame[i];
+        if (std::abs(q.y() * c - q.x() * sn) <= half)
+        {
+          e.Low = std::min(e.Low, q.x() * c + q.y() * sn);
+        }
       }
     }
     return e;

@@ -17,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <utility>
 
 namespace faithful
 {
@@ -95,6 +96,44 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
   }
   tree.Nearest(q, k, ids, squaredDistances);
   return std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
+}
+
+/// Positions k of ids in the Morton (Z-order) of samples[ids[k]] over their bounding box.
+template <int D>
+std::vector<std::uint32_t> MortonOrder(const PointList<D>& samples, const std::vector<std::uint32_t>& ids)
+{
+  Vec<D> low = Vec<D>::Constant(std::numeric_limits<double>::infinity());
+  Vec<D> high = -low;
+  for (const std::uint32_t id : ids)
+  {
+    low = low.cwiseMin(samples[id]);
+    high = high.cwiseMax(samples[id]);
+  }
+  constexpr int bits = 63 / D;
+  const double cells = std::ldexp(1.0, bits) - 1.0;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    std::uint64_t key = 0;
+    for (int d = 0; d < D; ++d)
+    {
+      const double extent = high[d] - low[d];
+      const auto cell = static_cast<std::uint64_t>(
+        extent > 0.0 ? std::clamp((samples[ids[k]][d] - low[d]) / extent, 0.0, 1.0) * cells : 0.0);
+      for (int b = 0; b < bits; ++b)
+      {
+        key |= ((cell >> b) & 1u) << (D * b + d);
+      }
+    }
+    keyed[k] = { key, static_cast<std::uint32_t>(k) };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k)
+  {
+    order[k] = keyed[k].second;
+  }
+  return order;
 }
 
 /// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
@@ -218,9 +257,13 @@ std::vector<CenterPoint<D>> CenterPointEstimator<D>::Estimate(const std::vector<
   }
   const Structures& data = *this->Data;
   const double unit = data.Parameters.FeatureSize;
+  // Neighbouring samples share most of their neighbourhoods: visited in Morton order
+  // they find them in cache (results land at their own positions, so nothing else moves).
+  const std::vector<std::uint32_t> order = detail::MortonOrder(data.Samples, ids);
   ParallelFor(
     ids.size(),
-    [&](std::size_t k) {
+    [&](std::size_t j) {
+      const std::size_t k = order[j];
       const std::size_t s = ids[k];
       CenterPoint<D>& point = result[k];
       detail::EstimateOne<D>(data.Tree, data.Sparse, data.Index, data.Samples, s, data.InitialCount,
