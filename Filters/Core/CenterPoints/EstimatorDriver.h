@@ -77,10 +77,37 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
 {
   thread_local std::vector<std::uint32_t> ids;
   thread_local std::vector<double> squaredDistances;
+  // The previous query of this thread, usually a Morton neighbour: its k nearest samples
+  // lie within its radius plus the distance between the two, so gathering there finds at
+  // least k and the k-th is exact. Any other hint only fails the count and is ignored.
+  thread_local const KdTree<D>* hintTree = nullptr;
+  thread_local Vec<D> hintPoint;
+  thread_local double hintRadius = 0.0;
+  thread_local std::size_t hintK = 0;
+  auto remember = [&](double radius) {
+    hintTree = &tree;
+    hintPoint = q;
+    hintRadius = radius;
+    hintK = k;
+    return radius;
+  };
+  if (hintTree == &tree && hintK == k && hintRadius > 0.0)
+  {
+    const double offset = (q - hintPoint).norm();
+    if (offset <= hintRadius)
+    {
+      tree.SquaredDistancesWithin(q, (hintRadius + offset) * (1.0 + 1e-12), squaredDistances);
+      if (squaredDistances.size() >= k)
+      {
+        std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
+        return remember(std::sqrt(squaredDistances[k - 1]));
+      }
+    }
+  }
   if (sparse.Stride == 1 || k <= 2 * sparse.Stride)
   {
     tree.Nearest(q, k, ids, squaredDistances);
-    return std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
+    return remember(std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back()));
   }
   sparse.Tree->Nearest(q, (k + sparse.Stride - 1) / sparse.Stride, ids, squaredDistances);
   double radius = 1.5 * std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
@@ -90,12 +117,12 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
     if (squaredDistances.size() >= k)
     {
       std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
-      return std::sqrt(squaredDistances[k - 1]);
+      return remember(std::sqrt(squaredDistances[k - 1]));
     }
     radius *= 2.0;
   }
   tree.Nearest(q, k, ids, squaredDistances);
-  return std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
+  return remember(std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back()));
 }
 
 /// Positions k of ids in the Morton (Z-order) of samples[ids[k]] over their bounding box.
