@@ -154,6 +154,10 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     HullTree2::Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
     for (std::size_t k = buckets; k-- > 0;)
     {
+      if (bucketBegin[k] == bucketBegin[k + 1])
+      {
+        continue; // an empty bucket bounds nothing below it
+      }
       if ((bucketHighA[k] + spread) / c + margin < e.High)
       {
         break;
@@ -169,6 +173,10 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     }
     for (std::size_t k = 0; k < buckets; ++k)
     {
+      if (bucketBegin[k] == bucketBegin[k + 1])
+      {
+        continue;
+      }
       if ((bucketLowA[k] - spread) / c - margin > e.Low)
       {
         break;
