@@ -92,40 +92,6 @@ struct Truth
   long Euler = 0;
 };
 
-/// Uniform area samples of a mesh, moved along the face normal uniformly within +-delta.
-PointList<3> SampleMesh(const TriangleMesh& mesh, std::size_t n, double delta, unsigned seed, PointList<3>* normals = nullptr)
-{
-  std::vector<double> cumulative;
-  double area = 0.0;
-  for (const faithful::Triangle& t : mesh.Triangles)
-  {
-    area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
-    cumulative.push_back(area);
-  }
-  std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  PointList<3> samples;
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    const std::size_t f = std::lower_bound(cumulative.begin(), cumulative.end(), unit(random) * area) - cumulative.begin();
-    const faithful::Triangle& t = mesh.Triangles[std::min(f, mesh.Triangles.size() - 1)];
-    double a = unit(random), b = unit(random);
-    if (a + b > 1.0)
-    {
-      a = 1.0 - a, b = 1.0 - b;
-    }
-    const Vec3& p0 = mesh.Points[t[0]];
-    const Vec3 e1 = mesh.Points[t[1]] - p0, e2 = mesh.Points[t[2]] - p0;
-    const Vec3 normal = e1.cross(e2).normalized();
-    samples.push_back(p0 + a * e1 + b * e2 + delta * (2.0 * unit(random) - 1.0) * normal);
-    if (normals)
-    {
-      normals->push_back(normal);
-    }
-  }
-  return samples;
-}
-
 /// Distances and normal error of an output mesh against the truth, and its topology.
 /// The peak memory includes what the child inherits (samples, the truth).
 void Measure(const TriangleMesh& output, const Truth& truth, Report& report)
@@ -282,8 +248,8 @@ Truth BunnyTruth(std::string& why)
   auto triangleNormals = std::make_shared<PointList<3>>(faithful::TriangleNormals(*mesh));
   truth.Distance = [mesh, distance](const Vec3& p) { return (*distance)(p); };
   truth.Normal = [mesh, distance, triangleNormals](const Vec3& p) { return (*triangleNormals)[distance->NearestTriangle(p)]; };
-  truth.Sample = [mesh](std::size_t n, double delta) { return SampleMesh(*mesh, n, delta, 11); };
-  truth.Dense = SampleMesh(*mesh, 100000, 0.0, 77);
+  truth.Sample = [mesh](std::size_t n, double delta) { return faithful::test::SampleMesh(*mesh, n, delta, 11); };
+  truth.Dense = faithful::test::SampleMesh(*mesh, 100000, 0.0, 77);
   truth.Euler = 2;
   return truth;
 }

@@ -121,5 +121,22 @@ int TestCoconeNoisySurface(int, char*[])
     scan->Update();
     CheckSurface(scan->GetOutput(), euler, file);
   }
+
+  // The bunny area-sampled (1e5 samples, noise 0.1% of the diagonal): the estimated unit
+  // leaves holes at the ears, the retry at half of it closes the surface.
+  {
+    const faithful::TriangleMesh bunny = faithful_test::TriangleMeshOf(faithful_test::ReadOffFile("bunny00.off"));
+    faithful::Box3 box;
+    for (const faithful::Vec3& p : bunny.Points)
+    {
+      box.Add(p);
+    }
+    const faithful::PointList<3> noisy = faithful::test::SampleMesh(bunny, 100000, 0.001 * box.Diagonal(), 11);
+    vtkNew<vtkCoconeNoisySurface> scan;
+    scan->SetInputData(faithful_test::PointCloud(noisy));
+    scan->Update();
+    CheckSurface(scan->GetOutput(), 2, "bunny 1e5 samples");
+    Check(faithful_test::FieldValue(scan->GetOutput(), "FeatureSize") > 0.0, "bunny 1e5 samples: feature size reported");
+  }
   return failures == 0 ? 0 : 1;
 }

@@ -7,8 +7,10 @@
 // Optional beyond-the-thesis noise: Gaussian along the normal, and uniform outliers.
 #pragma once
 
+#include "Common/TriangleMesh.h"
 #include "ImplicitShapes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -118,4 +120,38 @@ inline double DistanceToSurface(const ImplicitShape& shape, const Vec3& p)
   const double g = Gradient(shape.Function, p, 1e-6 * shape.Bounds.Diagonal()).norm();
   return g > 0.0 ? std::abs(shape.Function(p)) / g : std::abs(shape.Function(p));
 }
+/// Uniform area samples of a mesh, moved along the face normal uniformly within +-delta.
+inline PointList<3> SampleMesh(const TriangleMesh& mesh, std::size_t n, double delta, unsigned seed, PointList<3>* normals = nullptr)
+{
+  std::vector<double> cumulative;
+  double area = 0.0;
+  for (const faithful::Triangle& t : mesh.Triangles)
+  {
+    area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
+    cumulative.push_back(area);
+  }
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  PointList<3> samples;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::size_t f = std::lower_bound(cumulative.begin(), cumulative.end(), unit(random) * area) - cumulative.begin();
+    const faithful::Triangle& t = mesh.Triangles[std::min(f, mesh.Triangles.size() - 1)];
+    double a = unit(random), b = unit(random);
+    if (a + b > 1.0)
+    {
+      a = 1.0 - a, b = 1.0 - b;
+    }
+    const Vec3& p0 = mesh.Points[t[0]];
+    const Vec3 e1 = mesh.Points[t[1]] - p0, e2 = mesh.Points[t[2]] - p0;
+    const Vec3 normal = e1.cross(e2).normalized();
+    samples.push_back(p0 + a * e1 + b * e2 + delta * (2.0 * unit(random) - 1.0) * normal);
+    if (normals)
+    {
+      normals->push_back(normal);
+    }
+  }
+  return samples;
+}
+
 } // namespace faithful::test

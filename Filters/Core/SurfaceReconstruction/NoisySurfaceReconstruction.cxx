@@ -5,6 +5,7 @@
 #include "Common/KdTree.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -278,31 +279,38 @@ double EstimateSurfaceFeatureSize(const PointList<3>& allSamples,
   return unit;
 }
 
-SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
-  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress)
+namespace
 {
-  if (samples.size() < 4)
+double LongestEdge(const TriangleMesh& mesh)
+{
+  double longest = 0.0;
+  for (const Triangle& t : mesh.Triangles)
   {
-    throw InputError{ "at least 4 samples are needed, got " + std::to_string(samples.size()) };
-  }
-  for (const Vec3& p : samples)
-  {
-    if (!p.allFinite())
+    for (int k = 0; k < 3; ++k)
     {
-      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
+      longest = std::max(longest, (mesh.Points[t[k]] - mesh.Points[t[(k + 1) % 3]]).squaredNorm());
     }
   }
+  return std::sqrt(longest);
+}
+
+bool IsClosed(const SurfaceReconstructionResult& result)
+{
+  return !result.Surface.Triangles.empty() && result.Topology.IsClosedManifold() &&
+    result.Cocone.OrientationConflicts == 0;
+}
+
+/// Point estimation, pruning, Cocone and manifold extraction at one length unit; progress
+/// runs from begin to end.
+SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples,
+  const SurfaceReconstructionParameters& parameters, double unit, const ProgressCallback& outer,
+  double begin, double end)
+{
+  // The stages below report on [0, 1] of this call.
+  const ProgressCallback progress = [&](double f) { return !outer || outer(begin + (end - begin) * f); };
   SurfaceReconstructionResult result;
-  double unit = parameters.Estimation.FeatureSize;
-  double begin = 0.0;
-  if (!(unit > 0.0))
-  {
-    begin = 0.3;
-    unit = EstimateSurfaceFeatureSize(samples, parameters, progress, 0.0, begin);
-    result.FeatureSizeEstimated = true;
-  }
   result.FeatureSize = unit;
-  Pruned pruned = EstimateAndPrune(samples, parameters, unit, progress, begin, begin + 0.6 * (1.0 - begin));
+  Pruned pruned = EstimateAndPrune(samples, parameters, unit, progress, 0.0, 0.6);
   result.Centers = std::move(pruned.Centers);
   result.CenterSample = std::move(pruned.CenterSample);
   result.Selected = std::move(pruned.Selected);
@@ -327,7 +335,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       centerOf.push_back(i);
     }
   }
-  const double coconeBegin = begin + 0.6 * (1.0 - begin);
+  const double coconeBegin = 0.6;
   auto coconeProgress = [&](double f) { return !progress || progress(coconeBegin + 0.9 * (1.0 - coconeBegin) * f); };
   const CoconeParameters& cocone = parameters.Cocone;
   const double maxTheta = std::max(cocone.Theta, cocone.MaxTheta);
@@ -415,6 +423,66 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       std::to_string(result.NotConverged) + " of " + std::to_string(result.Centers.size()) +
       " coarse neighbourhoods did not meet the Rho rule): the sample may be too sparse or "
       "too noisy for the feature size");
+  }
+  return result;
+}
+} // namespace
+
+SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress)
+{
+  if (samples.size() < 4)
+  {
+    throw InputError{ "at least 4 samples are needed, got " + std::to_string(samples.size()) };
+  }
+  for (const Vec3& p : samples)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
+    }
+  }
+  double unit = parameters.Estimation.FeatureSize;
+  double begin = 0.0;
+  if (!(unit > 0.0))
+  {
+    begin = 0.3;
+    unit = EstimateSurfaceFeatureSize(samples, parameters, progress, 0.0, begin);
+  }
+  const bool estimated = !(parameters.Estimation.FeatureSize > 0.0);
+  // An estimated unit that leaves holes is retried at half: thin parts of a real surface
+  // (the bunny's ears at 1e5 samples) can be below the estimate, which is a low quantile
+  // of the pole distances, not their minimum (measured on the bunny at 1e5, 0.1% noise:
+  // 0.7 still open, 0.5 closed). A closed retry replaces the first result unless it has
+  // an edge longer than two units: the pruned centres are a fraction of a unit apart, so
+  // such a triangle spans a gap in them, i.e. it caps the boundary of an open sample (a
+  // hemisphere closes at half its unit with edges of 4 units; the bunny's longest edge is
+  // 1.4 units). Otherwise the first result stays, at the cost of one more run.
+  const std::array<double, 2> factors{ 1.0, 0.5 };
+  const int attempts = estimated ? static_cast<int>(factors.size()) : 1;
+  SurfaceReconstructionResult result;
+  for (int attempt = 0; attempt < attempts; ++attempt)
+  {
+    // Progress: 70% of what is left to the first attempt, 30% to the retry.
+    const double share = attempt == 0 ? 0.7 : 0.3;
+    const double from = begin + (1.0 - begin) * (attempt == 0 ? 0.0 : 0.7);
+    SurfaceReconstructionResult trial = ReconstructAtUnit(
+      samples, parameters, unit * factors[attempt], progress, from, from + (1.0 - begin) * share);
+    trial.FeatureSizeEstimated = estimated;
+    if (attempt == 0)
+    {
+      result = std::move(trial);
+    }
+    else if (IsClosed(trial) && LongestEdge(trial.Surface) <= 2.0 * trial.FeatureSize)
+    {
+      trial.Warnings.insert(trial.Warnings.begin(), "the estimated feature size " + std::to_string(unit) +
+          " left holes; reconstructed closed at " + std::to_string(trial.FeatureSize));
+      result = std::move(trial);
+    }
+    if (IsClosed(result))
+    {
+      break;
+    }
   }
   if (progress && !progress(1.0))
   {
