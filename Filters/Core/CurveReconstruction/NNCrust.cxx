@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "CurveReconstruction/NNCrust.h"
+#include "Common/HilbertInsertion.h"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -31,7 +32,8 @@ std::vector<Edge> NNCrustEdges(const PointList<2>& points)
   {
     input.emplace_back(Kernel::Point_2(points[i].x(), points[i].y()), i);
   }
-  Delaunay dt(input.begin(), input.end());
+  Delaunay dt;
+  InsertAlongHilbertCurve<Kernel>(dt, std::move(input));
 
   std::vector<Delaunay::Vertex_handle> neighbours;
   for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)

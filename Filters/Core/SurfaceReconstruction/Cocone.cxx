@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SurfaceReconstruction/Cocone.h"
+#include "Common/HilbertInsertion.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Delaunay_triangulation_cell_base_3.h>
@@ -38,7 +39,9 @@ Delaunay Triangulate(const PointList<3>& points)
   {
     input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), i);
   }
-  return Delaunay(input.begin(), input.end());
+  Delaunay dt;
+  InsertAlongHilbertCurve<Kernel>(dt, std::move(input));
+  return dt;
 }
 
 /// The normal of the hull facet of an infinite cell, pointing out of the hull: the
