@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 using namespace faithful;
 namespace samples = faithful::testing;
@@ -53,6 +54,53 @@ TEST(CenterPoints, CentersAreCloserToTheCurveThanSamples)
   // Uniform noise in [-delta, delta] has mean |e| = delta / 2.
   EXPECT_NEAR(sampleError / samples.size(), delta / 2, delta / 20);
   EXPECT_LT(centerError / samples.size(), 0.3 * sampleError / samples.size());
+}
+
+TEST(CenterPoints, RefinedRectangleIsTheExtentOfItsSamples)
+{
+  // refined(s) by brute force: the samples within radius(coarse) of s and within half its
+  // width of the axis through s must span exactly its height along the axis, centred at
+  // the centre point. This pins the search structures (hull tree, candidate gathering,
+  // bucketed scans) to a scan of every sample, at small and at large noise (where the
+  // normal coordinates of the candidates have gaps).
+  const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
+  for (const double delta : { 0.005, 0.02 })
+  {
+    // Dense enough for candidate sets of hundreds (gaps appear at 2e5, not at 2e4).
+    const PointList<2> samples = truth.Sample(200000, delta, 5);
+    CenterPointParameters parameters;
+    parameters.FeatureSize = 1.1;
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t i = 0; i < samples.size(); i += 100)
+    {
+      ids.push_back(i);
+    }
+    const auto centers = CenterPointEstimator<2>(samples, parameters).Estimate(ids);
+    int mismatches = 0;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      const std::size_t i = ids[k];
+      const CenterPoint<2>& c = centers[k];
+      const Vec2 axis = c.Normal;
+      const Vec2 side(-axis.y(), axis.x());
+      double low = std::numeric_limits<double>::infinity();
+      double high = -low;
+      for (const Vec2& q : samples)
+      {
+        const Vec2 d = q - samples[i];
+        if (d.norm() <= c.CoarseRadius && std::abs(d.dot(side)) <= 0.5 * c.Width)
+        {
+          low = std::min(low, d.dot(axis));
+          high = std::max(high, d.dot(axis));
+        }
+      }
+      const double tolerance = 1e-9 * c.CoarseRadius;
+      const bool same = std::abs((high - low) - c.Height) <= tolerance &&
+        (c.Center - (samples[i] + 0.5 * (low + high) * axis)).norm() <= tolerance;
+      mismatches += same ? 0 : 1;
+    }
+    EXPECT_EQ(mismatches, 0) << "delta " << delta;
+  }
 }
 
 TEST(CenterPoints, ProgressCanAbort)
