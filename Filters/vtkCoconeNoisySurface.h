@@ -44,7 +44,8 @@ public:
   ///@{
   /**
    * The length unit of the theory, the minimum local feature size, in input units.
-   * 0 (default) estimates it (pole distances of a pilot reconstruction);
+   * 0 (default) estimates it (pole distances of a pilot reconstruction; when that unit
+   * gives no closed surface, half of it is tried and kept if closed);
    * GetUsedFeatureSize() tells the value used.
    */
   vtkSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);

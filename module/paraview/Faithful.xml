@@ -257,7 +257,7 @@
                             default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation short_help="Minimum local feature size, in input units (0 = estimate).">
-          The length unit of the theory: every other length is measured in it. 0 (default) estimates it from the pole distances of a pilot reconstruction; the value used is in the FeatureSize field data of the surface.
+          The length unit of the theory: every other length is measured in it. 0 (default) estimates it from the pole distances of a pilot reconstruction (when that unit gives no closed surface, half of it is tried and kept if closed); the value used is in the FeatureSize field data of the surface.
         </Documentation>
       </DoubleVectorProperty>
 
