@@ -8,6 +8,7 @@
 #include "FaithfulTestData.h"
 
 #include "Common/TriangleMesh.h"
+#include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
 #include "vtkCoconeNoisySurface.h"
 
 #include <algorithm>
@@ -136,7 +137,11 @@ int TestCoconeNoisySurface(int, char*[])
     scan->SetInputData(faithful_test::PointCloud(noisy));
     scan->Update();
     CheckSurface(scan->GetOutput(), 2, "bunny 1e5 samples");
-    Check(faithful_test::FieldValue(scan->GetOutput(), "FeatureSize") > 0.0, "bunny 1e5 samples: feature size reported");
+    // Closed through the retry: the unit used is half the estimate (the estimate alone
+    // leaves holes).
+    const double estimate = faithful::EstimateSurfaceFeatureSize(noisy, faithful::SurfaceReconstructionParameters{});
+    Check(std::abs(faithful_test::FieldValue(scan->GetOutput(), "FeatureSize") - 0.5 * estimate) <= 1e-9 * estimate,
+      "bunny 1e5 samples: reconstructed at half the estimated feature size");
   }
   return failures == 0 ? 0 : 1;
 }

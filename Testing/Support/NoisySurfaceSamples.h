@@ -120,6 +120,7 @@ inline double DistanceToSurface(const ImplicitShape& shape, const Vec3& p)
   const double g = Gradient(shape.Function, p, 1e-6 * shape.Bounds.Diagonal()).norm();
   return g > 0.0 ? std::abs(shape.Function(p)) / g : std::abs(shape.Function(p));
 }
+
 /// Uniform area samples of a mesh, moved along the face normal uniformly within +-delta.
 inline PointList<3> SampleMesh(const TriangleMesh& mesh, std::size_t n, double delta, unsigned seed, PointList<3>* normals = nullptr)
 {
@@ -153,5 +154,4 @@ inline PointList<3> SampleMesh(const TriangleMesh& mesh, std::size_t n, double d
   }
   return samples;
 }
-
 } // namespace faithful::test

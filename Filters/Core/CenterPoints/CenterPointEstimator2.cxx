@@ -101,49 +101,46 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   // the slab tilted by theta projects on its direction within (a -+ half |sin theta|) /
   // cos theta, so the scans for the highest and the lowest projection stop at the first
   // bucket that cannot improve them: the extent is the full scan's, to the bit.
+  thread_local PointList<2> unsorted;
   thread_local std::vector<std::uint32_t> bucketOf;
   thread_local std::vector<std::uint32_t> bucketBegin;
+  thread_local std::vector<std::uint32_t> fill;
   thread_local std::vector<double> bucketLowA;
   thread_local std::vector<double> bucketHighA;
   double aLow = std::numeric_limits<double>::infinity();
   double aHigh = -aLow;
+  unsorted.clear();
   for (const Vec2& p : candidates)
   {
-    const double a = (p - s).dot(n);
-    aLow = std::min(aLow, a);
-    aHigh = std::max(aHigh, a);
+    unsorted.emplace_back((p - s).dot(n), (p - s).dot(t));
+    aLow = std::min(aLow, unsorted.back().x());
+    aHigh = std::max(aHigh, unsorted.back().x());
   }
-  const std::size_t buckets =
-    std::clamp<std::size_t>(candidates.size() / 8, 1, 256);
+  const std::size_t buckets = std::clamp<std::size_t>(unsorted.size() / 8, 1, 256);
   const double bucketScale = aHigh > aLow ? buckets / (aHigh - aLow) : 0.0;
-  bucketOf.resize(candidates.size());
+  bucketOf.resize(unsorted.size());
   bucketBegin.assign(buckets + 1, 0);
-  for (std::size_t i = 0; i < candidates.size(); ++i)
+  bucketLowA.assign(buckets, std::numeric_limits<double>::infinity());
+  bucketHighA.assign(buckets, -std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < unsorted.size(); ++i)
   {
-    const double a = (candidates[i] - s).dot(n);
+    const double a = unsorted[i].x();
     const auto k = std::min<std::size_t>(buckets - 1, static_cast<std::size_t>((a - aLow) * bucketScale));
     bucketOf[i] = static_cast<std::uint32_t>(k);
     ++bucketBegin[k + 1];
+    bucketLowA[k] = std::min(bucketLowA[k], a);
+    bucketHighA[k] = std::max(bucketHighA[k], a);
   }
   for (std::size_t k = 0; k < buckets; ++k)
   {
     bucketBegin[k + 1] += bucketBegin[k];
   }
-  frame.resize(candidates.size());
-  bucketLowA.assign(buckets, std::numeric_limits<double>::infinity());
-  bucketHighA.assign(buckets, -std::numeric_limits<double>::infinity());
+  // Counting sort into the buckets.
+  frame.resize(unsorted.size());
+  fill.assign(bucketBegin.begin(), bucketBegin.end() - 1);
+  for (std::size_t i = 0; i < unsorted.size(); ++i)
   {
-    thread_local std::vector<std::uint32_t> fill;
-    fill.assign(bucketBegin.begin(), bucketBegin.end() - 1);
-    for (std::size_t i = 0; i < candidates.size(); ++i)
-    {
-      const Vec2& p = candidates[i];
-      const std::uint32_t k = bucketOf[i];
-      const Vec2 q((p - s).dot(n), (p - s).dot(t));
-      frame[fill[k]++] = q;
-      bucketLowA[k] = std::min(bucketLowA[k], q.x());
-      bucketHighA[k] = std::max(bucketHighA[k], q.x());
-    }
+    frame[fill[bucketOf[i]]++] = unsorted[i];
   }
   // Covers the rounding of the projections against that of the bound.
   const double margin = 1e-12 * (std::abs(aLow) + std::abs(aHigh) + half);

@@ -91,17 +91,24 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
     hintK = k;
     return radius;
   };
+  // The k-th distance among the samples within radius, when there are k of them (then it
+  // is the exact k-th nearest); negative otherwise.
+  auto kthWithin = [&](double radius) {
+    tree.SquaredDistancesWithin(q, radius, squaredDistances);
+    if (squaredDistances.size() < k)
+    {
+      return -1.0;
+    }
+    std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
+    return std::sqrt(squaredDistances[k - 1]);
+  };
   if (hintTree == &tree && hintK == k && hintRadius > 0.0)
   {
     const double offset = (q - hintPoint).norm();
-    if (offset <= hintRadius)
+    const double kth = offset <= hintRadius ? kthWithin((hintRadius + offset) * (1.0 + 1e-12)) : -1.0;
+    if (kth >= 0.0)
     {
-      tree.SquaredDistancesWithin(q, (hintRadius + offset) * (1.0 + 1e-12), squaredDistances);
-      if (squaredDistances.size() >= k)
-      {
-        std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
-        return remember(std::sqrt(squaredDistances[k - 1]));
-      }
+      return remember(kth);
     }
   }
   if (sparse.Stride == 1 || k <= 2 * sparse.Stride)
@@ -113,11 +120,10 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
   double radius = 1.5 * std::sqrt(squaredDistances.empty() ? 0.0 : squaredDistances.back());
   for (int attempt = 0; attempt < 64 && radius > 0.0 && std::isfinite(radius); ++attempt)
   {
-    tree.SquaredDistancesWithin(q, radius, squaredDistances);
-    if (squaredDistances.size() >= k)
+    const double kth = kthWithin(radius);
+    if (kth >= 0.0)
     {
-      std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
-      return remember(std::sqrt(squaredDistances[k - 1]));
+      return remember(kth);
     }
     radius *= 2.0;
   }

@@ -5,7 +5,6 @@
 #include "Common/KdTree.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -458,30 +457,20 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   // such a triangle spans a gap in them, i.e. it caps the boundary of an open sample (a
   // hemisphere closes at half its unit with edges of 4 units; the bunny's longest edge is
   // 1.4 units). Otherwise the first result stays, at the cost of one more run.
-  const std::array<double, 2> factors{ 1.0, 0.5 };
-  const int attempts = estimated ? static_cast<int>(factors.size()) : 1;
-  SurfaceReconstructionResult result;
-  for (int attempt = 0; attempt < attempts; ++attempt)
+  // Progress: 70% of what is left to the first run, 30% to the retry.
+  const double split = begin + 0.7 * (1.0 - begin);
+  SurfaceReconstructionResult result =
+    ReconstructAtUnit(samples, parameters, unit, progress, begin, estimated ? split : 1.0);
+  result.FeatureSizeEstimated = estimated;
+  if (estimated && !IsClosed(result))
   {
-    // Progress: 70% of what is left to the first attempt, 30% to the retry.
-    const double share = attempt == 0 ? 0.7 : 0.3;
-    const double from = begin + (1.0 - begin) * (attempt == 0 ? 0.0 : 0.7);
-    SurfaceReconstructionResult trial = ReconstructAtUnit(
-      samples, parameters, unit * factors[attempt], progress, from, from + (1.0 - begin) * share);
-    trial.FeatureSizeEstimated = estimated;
-    if (attempt == 0)
+    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, parameters, 0.5 * unit, progress, split, 1.0);
+    if (IsClosed(retry) && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
     {
-      result = std::move(trial);
-    }
-    else if (IsClosed(trial) && LongestEdge(trial.Surface) <= 2.0 * trial.FeatureSize)
-    {
-      trial.Warnings.insert(trial.Warnings.begin(), "the estimated feature size " + std::to_string(unit) +
-          " left holes; reconstructed closed at " + std::to_string(trial.FeatureSize));
-      result = std::move(trial);
-    }
-    if (IsClosed(result))
-    {
-      break;
+      retry.FeatureSizeEstimated = true;
+      retry.Warnings.insert(retry.Warnings.begin(), "the estimated feature size " + std::to_string(unit) +
+          " left holes; reconstructed closed at " + std::to_string(retry.FeatureSize));
+      result = std::move(retry);
     }
   }
   if (progress && !progress(1.0))
