@@ -44,6 +44,8 @@ vtkCoconeNoisySurface::vtkCoconeNoisySurface()
   this->MaxCoconeAngle = vtkMath::DegreesFromRadians(defaults.Cocone.MaxTheta);
   this->SharpEdgeAngle = vtkMath::DegreesFromRadians(defaults.Cocone.SharpAngle);
   this->TrimmingFraction = defaults.Estimation.TrimmingFraction;
+  this->FitToSamples = defaults.Fit.FitVertices;
+  this->SubdivisionLevels = defaults.Fit.SubdivisionLevels;
   this->FeatureSizeIterations = defaults.FeatureSizeIterations;
   this->NumberOfThreads = static_cast<int>(defaults.Estimation.Threads);
 }
@@ -58,6 +60,8 @@ void vtkCoconeNoisySurface::UseThesisConstants()
   this->EstimateAllCenters = true;
   this->CoconeAngle = 22.5;
   this->MaxCoconeAngle = 0.0;
+  this->FitToSamples = false;
+  this->SubdivisionLevels = 0;
   this->Modified();
 }
 
@@ -109,6 +113,8 @@ int vtkCoconeNoisySurface::RequestData(
   parameters.Cocone.Theta = vtkMath::RadiansFromDegrees(this->CoconeAngle);
   parameters.Cocone.MaxTheta = vtkMath::RadiansFromDegrees(this->MaxCoconeAngle);
   parameters.Cocone.SharpAngle = vtkMath::RadiansFromDegrees(this->SharpEdgeAngle);
+  parameters.Fit.FitVertices = this->FitToSamples;
+  parameters.Fit.SubdivisionLevels = this->SubdivisionLevels;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
 
   faithful::SurfaceReconstructionResult result;
@@ -132,7 +138,9 @@ int vtkCoconeNoisySurface::RequestData(
   for (vtkIdType v = 0; v < m; ++v)
   {
     normals->SetTuple(v, result.SurfaceNormals[v].data());
-    surfaceSamples->SetValue(v, result.CenterSample[result.SurfaceCenter[v]]);
+    const std::uint32_t center = result.SurfaceCenter[v];
+    surfaceSamples->SetValue(
+      v, center == faithful::FitVertex::NewVertex ? vtkIdType(-1) : static_cast<vtkIdType>(result.CenterSample[center]));
   }
   surfaceOutput->GetPointData()->SetNormals(normals);
   surfaceOutput->GetPointData()->AddArray(surfaceSamples);
@@ -205,6 +213,8 @@ void vtkCoconeNoisySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxCoconeAngle: " << this->MaxCoconeAngle << "\n";
   os << indent << "SharpEdgeAngle: " << this->SharpEdgeAngle << "\n";
   os << indent << "TrimmingFraction: " << this->TrimmingFraction << "\n";
+  os << indent << "FitToSamples: " << (this->FitToSamples ? "On" : "Off") << "\n";
+  os << indent << "SubdivisionLevels: " << this->SubdivisionLevels << "\n";
   os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";

@@ -11,7 +11,10 @@
  * MaxTiltAngle of the slab normal. Centres are pruned (a selected centre deletes those
  * within PruningScale * r_p^PruningExponent) and Cocone, with the estimated normals in
  * place of the poles, triangulates the survivors; manifold extraction deletes triangles
- * at sharp edges and keeps the outer boundary of each component.
+ * at sharp edges and keeps the outer boundary of each component. Beyond the thesis
+ * (FitToSamples, SubdivisionLevels) the surface is then fitted to the samples: its
+ * vertices move along the normal to a local fit of the samples and each 1-to-4
+ * subdivision adds fitted vertices (topology unchanged).
  *
  * Lengths are in units of the minimum local feature size, FeatureSize (0 = estimate it
  * from the data: see README). The output does not depend on the position, orientation
@@ -20,7 +23,8 @@
  *
  * Input: any vtkPointSet; only its points are used.
  * Output port 0: the triangle mesh, oriented with outward normals, point data Normals
- * (area-weighted from the triangles) and SourceSampleId; field data FeatureSize,
+ * (area-weighted from the triangles) and SourceSampleId (the sample of the vertex's
+ * centre, -1 for a subdivision vertex); field data FeatureSize,
  * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, Closed, Components,
  * EulerCharacteristic.
  * Output port 1: every estimated centre point (one vertex each) with arrays
@@ -146,6 +150,28 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Beyond the thesis: move every Cocone vertex (a selected centre) along the mesh
+   * normal to where a local fit of the samples puts the surface (a weighted quadratic
+   * least-squares fit combined with the midrange of the samples in the centre's tube).
+   * Default on; off keeps the centres (the thesis's output).
+   */
+  vtkSetMacro(FitToSamples, bool);
+  vtkGetMacro(FitToSamples, bool);
+  vtkBooleanMacro(FitToSamples, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Beyond the thesis: 1-to-4 subdivisions of the surface, each new vertex fitted to the
+   * samples like the others (4^k times the triangles). Default 1; 0 for the thesis's
+   * output.
+   */
+  vtkSetClampMacro(SubdivisionLevels, int, 0, 3);
+  vtkGetMacro(SubdivisionLevels, int);
+  ///@}
+
+  ///@{
   /** Rounds of the feature-size estimate when FeatureSize is 0. Default 2. */
   vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
   vtkGetMacro(FeatureSizeIterations, int);
@@ -159,7 +185,8 @@ public:
 
   /**
    * The thesis's constants: Gamma 1/8, Rho 20, coarse growth 2, pruning r_p^(1/8),
-   * every centre estimated, a single Cocone pass at 22.5 degrees.
+   * every centre estimated, a single Cocone pass at 22.5 degrees, the centres as the
+   * vertices (no fit to the samples, no subdivision).
    */
   void UseThesisConstants();
 
@@ -192,6 +219,8 @@ protected:
   double MaxCoconeAngle;
   double SharpEdgeAngle;
   double TrimmingFraction;
+  bool FitToSamples;
+  int SubdivisionLevels;
   int FeatureSizeIterations;
   int NumberOfThreads;
   double UsedFeatureSize = 0.0;

@@ -19,6 +19,7 @@ add_library(FaithfulCore
   CurveReconstruction/NNCrust.cxx
   CurveReconstruction/NoisyCurveReconstruction.cxx
   SurfaceReconstruction/Cocone.cxx
+  SurfaceReconstruction/SampleFit.cxx
   SurfaceReconstruction/NoisySurfaceReconstruction.cxx)
 add_library(Faithful::Core ALIAS FaithfulCore)
 set_target_properties(FaithfulCore PROPERTIES

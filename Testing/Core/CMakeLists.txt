@@ -9,7 +9,8 @@ add_executable(FaithfulCoreTests
   TestTriangleMesh.cxx
   TestPiecewiseSmoothComplex.cxx
   TestDelPSC.cxx
-  TestSurfaceReconstruction.cxx)
+  TestSurfaceReconstruction.cxx
+  TestSampleFit.cxx)
 target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 # The engine test instantiates the CGAL refinement engine itself.
 target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core CGAL::CGAL GTest::gtest_main)

@@ -325,8 +325,12 @@ INSTANTIATE_TEST_SUITE_P(Genus0To4, ThesisNoiseModel,
 
 TEST(SurfaceReconstruction, NoiseFreeSampleGivesFEquals2VMinus4)
 {
+  // Cocone's own output: the vertices are the selected centres (no fit, no subdivision).
   const test::SurfaceSample sample = test::SampleSurface(test::Sphere(), 20000, 0.0, 8);
-  const SurfaceReconstructionResult result = ReconstructSurface(sample.Clean, SurfaceReconstructionParameters{});
+  SurfaceReconstructionParameters parameters;
+  parameters.Fit.FitVertices = false;
+  parameters.Fit.SubdivisionLevels = 0;
+  const SurfaceReconstructionResult result = ReconstructSurface(sample.Clean, parameters);
   EXPECT_TRUE(result.Topology.IsClosedManifold());
   EXPECT_EQ(result.Surface.Triangles.size(), 2 * result.Topology.Vertices - 4);
   EXPECT_EQ(result.Topology.Vertices, result.SelectedCount);
@@ -338,6 +342,48 @@ TEST(SurfaceReconstruction, NoiseFreeSampleGivesFEquals2VMinus4)
     const double t = result.Centers[result.SurfaceCenter[v]].Width;
     EXPECT_LE(std::abs(result.Surface.Points[v].norm() - 1.0), 0.3 * t * t + 1e-12);
   }
+}
+
+TEST(SurfaceReconstruction, FitToSamplesKeepsTheTopologyAndComesCloser)
+{
+  // The torus at noise 0.5% of the diagonal, n = 3e4: the Cocone vertices are centres of
+  // a few dozen samples; the fit moves them and splits the chords that cut the curvature.
+  const test::SurfaceSample sample = ThesisSample(test::Torus(), 30000, 0.005, 6);
+  SurfaceReconstructionParameters thesis;
+  thesis.Fit.FitVertices = false;
+  thesis.Fit.SubdivisionLevels = 0;
+  const SurfaceReconstructionResult centres = ReconstructSurface(sample.Noisy, thesis);
+  const SurfaceReconstructionResult fitted = ReconstructSurface(sample.Noisy, SurfaceReconstructionParameters{});
+  ASSERT_TRUE(centres.Topology.IsClosedManifold());
+  ASSERT_TRUE(fitted.Topology.IsClosedManifold());
+  EXPECT_EQ(fitted.Topology.EulerCharacteristic, 0);
+  EXPECT_EQ(fitted.Topology.Components, 1u);
+  EXPECT_EQ(CountSelfIntersections(fitted.Surface), 0u);
+  // Same Cocone vertices (the fit runs after the extraction), plus the split edges'.
+  std::size_t added = 0;
+  for (std::size_t v = 0; v < fitted.SurfaceCenter.size(); ++v)
+  {
+    if (fitted.SurfaceCenter[v] == FitVertex::NewVertex)
+    {
+      ++added;
+    }
+    else
+    {
+      EXPECT_EQ(fitted.SurfaceCenter[v], centres.SurfaceCenter[v]);
+    }
+  }
+  EXPECT_EQ(fitted.Surface.Points.size(), centres.Surface.Points.size() + added);
+  EXPECT_GT(added, 0u);
+  const Quality before = Measure(test::Torus(), centres);
+  const Quality after = Measure(test::Torus(), fitted);
+  std::cout << "torus mean/diag " << before.Distance.Mean / before.Diagonal << " -> "
+            << after.Distance.Mean / after.Diagonal << ", Hausdorff/diag " << before.Distance.Hausdorff / before.Diagonal
+            << " -> " << after.Distance.Hausdorff / after.Diagonal << ", normal " << before.MeanNormalError << " -> "
+            << after.MeanNormalError << " deg, vertices " << centres.Surface.Points.size() << " -> "
+            << fitted.Surface.Points.size() << "\n";
+  EXPECT_LT(after.Distance.Mean, 0.85 * before.Distance.Mean);
+  EXPECT_LT(after.Distance.Hausdorff, before.Distance.Hausdorff);
+  EXPECT_LT(after.MeanNormalError, 5.0);
 }
 
 TEST(SurfaceReconstruction, TwoSpheresGiveTwoComponents)
@@ -359,6 +405,8 @@ TEST(SurfaceReconstruction, ThesisModeEstimatesEveryCentre)
   const test::SurfaceSample sample = ThesisSample(test::Sphere(), 8000, 0.005);
   SurfaceReconstructionParameters parameters;
   parameters.EstimateAllCenters = true;
+  parameters.Fit.FitVertices = false; // the vertices are the selected centres
+  parameters.Fit.SubdivisionLevels = 0;
   const SurfaceReconstructionResult result = ReconstructSurface(sample.Noisy, parameters);
   EXPECT_EQ(result.Centers.size(), sample.Noisy.size());
   EXPECT_TRUE(result.Topology.IsClosedManifold());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // vtkCoconeNoisySurface with default parameters: a noisy torus (the thesis's model, noise
-// 0.4% of the diagonal) gives a closed oriented genus-1 manifold near the torus, matching
+// 0.4% of the diagonal) gives a closed oriented genus-1 manifold near the torus (fitted to
+// the samples, some edges split), matching
 // the stored baseline CoconeTorus.vtp; the real scans kitten (genus 1) and bunny vertices
 // (genus 0) give closed manifolds of their genus; the centre-point output has its arrays.
 #include "CoconeTestData.h"
@@ -103,7 +104,16 @@ int TestCoconeNoisySurface(int, char*[])
   {
     selectedCount += selected->GetTuple1(i) == 1.0 ? 1 : 0;
   }
-  Check(selectedCount == surface->GetNumberOfPoints(), "every selected centre is a surface vertex");
+  // The surface's vertices: every selected centre (fitted to the samples), then the
+  // vertices of the split edges (no source sample).
+  vtkDataArray* sources = surface->GetPointData()->GetArray("SourceSampleId");
+  vtkIdType fromCentres = 0;
+  for (vtkIdType i = 0; sources && i < sources->GetNumberOfTuples(); ++i)
+  {
+    fromCentres += sources->GetTuple1(i) >= 0.0 ? 1 : 0;
+  }
+  Check(sources && selectedCount == fromCentres, "every selected centre is a surface vertex (" + std::to_string(selectedCount) + " selected, " + std::to_string(fromCentres) + " vertices from centres of " + std::to_string(surface->GetNumberOfPoints()) + ")");
+  Check(surface->GetNumberOfPoints() > fromCentres, "the fit split some edges");
   faithful_test::Tolerance tolerance;
   tolerance.Position = 1e-6;
   tolerance.Value = 1e-6;

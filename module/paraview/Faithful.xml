@@ -413,6 +413,28 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="FitToSamples"
+                         command="SetFitToSamples"
+                         label="Fit To Samples"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation short_help="Move the surface's vertices onto a local fit of the samples.">
+          Beyond the thesis: every vertex (a selected centre) moves along the mesh normal to where a weighted quadratic fit of the nearby samples, combined with the midrange of the samples in its tube, puts the surface. Off keeps the centres (the thesis).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SubdivisionLevels"
+                         command="SetSubdivisionLevels"
+                         label="Subdivision Levels"
+                         number_of_elements="1"
+                         default_values="1">
+        <IntRangeDomain name="range" min="0" max="3"/>
+        <Documentation short_help="1-to-4 subdivisions of the surface, new vertices fitted to the samples.">
+          Beyond the thesis: each level splits every triangle in four and fits the new vertices to the samples; the topology is unchanged. 0 is the thesis's output.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="FeatureSizeIterations"
                          command="SetFeatureSizeIterations"
                          label="Feature Size Iterations"

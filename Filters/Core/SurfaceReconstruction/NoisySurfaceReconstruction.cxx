@@ -428,7 +428,7 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples,
 } // namespace
 
 SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
-  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress)
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& outerProgress)
 {
   if (samples.size() < 4)
   {
@@ -441,6 +441,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
     }
   }
+  const SampleFitParameters& fitting = parameters.Fit;
+  const bool fit = fitting.FitVertices || fitting.SubdivisionLevels > 0;
+  // Progress: the fit takes the last tenth.
+  const double reconstructionEnd = fit ? 0.9 : 1.0;
+  const ProgressCallback progress = [&](double f) { return !outerProgress || outerProgress(reconstructionEnd * f); };
   double unit = parameters.Estimation.FeatureSize;
   double begin = 0.0;
   if (!(unit > 0.0))
@@ -473,7 +478,30 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       result = std::move(retry);
     }
   }
-  if (progress && !progress(1.0))
+  if (fit && !result.Surface.Triangles.empty())
+  {
+    const KdTree<3> tree(samples);
+    std::vector<FitVertex> vertices(result.Surface.Points.size());
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+    {
+      const CenterPoint<3>& c = result.Centers[result.SurfaceCenter[v]];
+      vertices[v].TubeRadius = c.Width;
+      vertices[v].HalfHeight = 0.5 * c.Height;
+      vertices[v].Center = result.SurfaceCenter[v];
+    }
+    SampleFitParameters fitParameters = fitting;
+    fitParameters.UniformNoise = !(parameters.Estimation.TrimmingFraction > 0.0);
+    fitParameters.Threads = parameters.Estimation.Threads;
+    FitSurfaceToSamples(samples, tree, result.Surface, vertices, fitParameters, outerProgress, reconstructionEnd, 1.0);
+    result.SurfaceCenter.resize(vertices.size());
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+    {
+      result.SurfaceCenter[v] = vertices[v].Center;
+    }
+    result.SurfaceNormals = VertexNormals(result.Surface);
+    result.Topology = AnalyzeTopology(result.Surface.Triangles);
+  }
+  if (outerProgress && !outerProgress(1.0))
   {
     throw Aborted{};
   }

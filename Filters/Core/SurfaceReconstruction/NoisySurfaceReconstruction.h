@@ -4,7 +4,8 @@
 //   Pruning               select centres, deleting every centre within the pruning radius
 //                         of each selected one;
 //   Surface construction  Cocone on the selected centres with the estimated normals
-//                         instead of poles, then manifold extraction (Cocone.h).
+//                         instead of poles, then manifold extraction (Cocone.h);
+//   beyond the thesis     the surface fitted to the samples and subdivided (SampleFit.h).
 // Practical defaults differ from the thesis's asymptotic constants where those do not
 // work at real n; every thesis value stays selectable (see the parameters).
 #pragma once
@@ -12,6 +13,7 @@
 #include "CenterPoints/CenterPointEstimator.h"
 #include "Common/TriangleMesh.h"
 #include "SurfaceReconstruction/Cocone.h"
+#include "SurfaceReconstruction/SampleFit.h"
 
 #include <string>
 #include <vector>
@@ -41,6 +43,11 @@ struct SurfaceReconstructionParameters
   /// one estimates one centre per selected point instead of n.
   bool EstimateAllCenters = false;
   CoconeParameters Cocone;
+  /// Beyond the thesis: the extracted surface fitted to the samples (vertices moved,
+  /// SubdivisionLevels 1-to-4 splits). The thesis's output is FitVertices = false and
+  /// SubdivisionLevels = 0 (vertices are the selected centres). UniformNoise and Threads
+  /// are taken from Estimation (TrimmingFraction = 0 means uniform noise).
+  SampleFitParameters Fit;
   /// Rounds of the feature-size estimate when Estimation.FeatureSize <= 0.
   int FeatureSizeIterations = 2;
   /// The estimate's pilot reconstructions use at most this many samples (every k-th).
@@ -59,12 +66,14 @@ struct SurfaceReconstructionResult
   std::vector<char> Selected;
   std::size_t SelectedCount = 0;
   std::size_t OutlierCount = 0;
-  /// The output: vertices are selected centres, triangles oriented outwards.
+  /// The output, triangles oriented outwards: vertices are the selected centres (fitted to
+  /// the samples unless Fit.FitVertices is off) and the subdivision's vertices.
   TriangleMesh Surface;
   /// Unit normal at each surface vertex, area-weighted from the triangles (the estimated
   /// normals of the surface's centres are oriented like these).
   PointList<3> SurfaceNormals;
-  /// Centre index of each surface vertex.
+  /// Centre index of each surface vertex; FitVertex::NewVertex for a vertex added by the
+  /// subdivision of the fit.
   std::vector<std::uint32_t> SurfaceCenter;
   CoconeReport Cocone;
   MeshTopology Topology;

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Beyond the thesis: the Cocone surface fitted to the noisy samples. Cocone's vertices are
+// the pruned centre points, a fraction of the feature size apart; where the samples are
+// sparse against the unit (few samples in a refined tube) a centre is little better than
+// a sample, and between vertices the chords cut the curvature. Here every vertex is moved
+// along the mesh normal to the height where the samples around it put the surface, and the
+// edges whose fitted midpoint is significantly off the chord are split there. Topology,
+// and so every guarantee of the reconstruction on it, is unchanged.
+//
+// The height at a point c with normal n: a weighted least-squares quadratic height
+// function over the tangent plane of n, fitted to the samples within NeighbourhoodScale
+// tube radii (at least MinimumNeighbours samples), samples beyond 2.5 median residuals
+// dropped (another sheet, an outlier) and refitted; its intercept is combined with the
+// midrange of the residuals inside the tube (the thesis's estimator, which for uniform
+// noise converges as 1/m in the m tube samples against 1/sqrt(k)), each weighted by the
+// inverse of its variance under uniform noise. With trimming (non-uniform noise) the
+// least-squares intercept alone is used.
+#pragma once
+
+#include "Common/Geometry.h"
+#include "Common/TriangleMesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace faithful
+{
+template <int D>
+class KdTree;
+
+struct SampleFitParameters
+{
+  /// Rounds of subdivision (0: none). Each fits the midpoint of every edge and splits
+  /// the edges whose fitted midpoint is more than SplitSignificance standard deviations
+  /// of the fit off the chord (the chord cuts the curvature there); triangles are split
+  /// 1-to-2, 3 or 4 by their split edges.
+  int SubdivisionLevels = 1;
+  double SplitSignificance = 3.0;
+  /// Move the Cocone vertices (the selected centres) to the fitted height too.
+  bool FitVertices = true;
+  /// The fit's neighbourhood: this many tube radii around the point...
+  double NeighbourhoodScale = 3.0;
+  /// ... and at least this many samples.
+  std::size_t MinimumNeighbours = 48;
+  /// false: the least-squares intercept alone (non-uniform noise, trimming on).
+  bool UniformNoise = true;
+  unsigned Threads = 0;
+};
+
+/// What is known of each surface vertex before the fit: the radius of the refined tube of
+/// its centre and half its cylinder's height (the local half-thickness of the noise band,
+/// which bounds how far a vertex may move).
+struct FitVertex
+{
+  double TubeRadius = 0.0;
+  double HalfHeight = 0.0;
+  /// The centre the vertex came from, or NewVertex for a subdivision vertex.
+  std::uint32_t Center = 0;
+  static constexpr std::uint32_t NewVertex = ~std::uint32_t(0);
+};
+
+/// Fits `surface` to the samples in place (points, triangles, and `vertices` parallel to
+/// the points). Throws Aborted when progress returns false.
+void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, TriangleMesh& surface,
+  std::vector<FitVertex>& vertices, const SampleFitParameters& parameters,
+  const ProgressCallback& progress = nullptr, double progressBegin = 0.0, double progressEnd = 1.0);
+} // namespace faithful
