@@ -492,6 +492,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     SampleFitParameters fitParameters = fitting;
     fitParameters.UniformNoise = !(parameters.Estimation.TrimmingFraction > 0.0);
     fitParameters.Threads = parameters.Estimation.Threads;
+    fitParameters.FeatureSize = result.FeatureSize;
     FitSurfaceToSamples(samples, tree, result.Surface, vertices, fitParameters, outerProgress, reconstructionEnd, 1.0);
     result.SurfaceCenter.resize(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)

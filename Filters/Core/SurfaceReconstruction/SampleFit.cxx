@@ -36,10 +36,16 @@ struct HeightFit
 HeightFit FitHeight(const PointList<3>& samples, const KdTree<3>& tree, const Vec3& c, const Vec3& n, double tube,
   double maxMove, const SampleFitParameters& parameters)
 {
-  thread_local std::vector<std::uint32_t> ids;
-  thread_local std::vector<double> squared;
-  thread_local std::vector<Neighbour> around;
-  thread_local std::vector<double> residuals;
+  // Scratch per thread, bound once (each thread_local access in a shared library is a
+  // call to __tls_get_addr).
+  thread_local std::vector<std::uint32_t> idStorage;
+  thread_local std::vector<double> squaredStorage;
+  thread_local std::vector<Neighbour> aroundStorage;
+  thread_local std::vector<double> residualStorage;
+  std::vector<std::uint32_t>& ids = idStorage;
+  std::vector<double>& squared = squaredStorage;
+  std::vector<Neighbour>& around = aroundStorage;
+  std::vector<double>& residuals = residualStorage;
   tree.WithinRadius(c, parameters.NeighbourhoodScale * tube, ids);
   if (ids.size() < parameters.MinimumNeighbours)
   {
@@ -272,17 +278,20 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
         const Vec3 c = 0.5 * (surface.Points[a] + surface.Points[b]);
         const Vec3 n = normals[a] + normals[b];
         fitted[e] = c;
-        if (n.squaredNorm() > 0.0)
+        const double length = (surface.Points[a] - surface.Points[b]).norm();
+        const double unit = parameters.FeatureSize;
+        if (n.squaredNorm() > 0.0 && (!(unit > 0.0) || length <= unit))
         {
-          // The band plus the sag of a chord bent by at most 60 degrees.
-          const double bound = 2.0 * std::max(vertices[a].HalfHeight, vertices[b].HalfHeight) +
-            0.25 * (surface.Points[a] - surface.Points[b]).norm();
+          // The band plus twice the sag of the chord on a surface of curvature 1 / unit
+          // (without a unit: of a chord bent by 60 degrees).
+          const double sag = unit > 0.0 ? length * length / (4.0 * unit) : 0.25 * length;
+          const double bound = 2.0 * std::max(vertices[a].HalfHeight, vertices[b].HalfHeight) + sag;
           const double tube = 0.5 * (vertices[a].TubeRadius + vertices[b].TubeRadius);
           const HeightFit fit = FitHeight(samples, sampleTree, c, n.normalized(), tube, bound, parameters);
           fitted[e] = c + n.normalized() * fit.Height;
           // (and not by rounding alone: a sag of a thousandth of the edge is negligible)
           significant[e] = std::abs(fit.Height) > std::max(parameters.SplitSignificance * fit.Deviation,
-                                                    1e-3 * (surface.Points[a] - surface.Points[b]).norm());
+                                                    1e-3 * length);
         }
       },
       progress, progressBegin + level * span, progressBegin + (level + 1) * span, parameters.Threads);

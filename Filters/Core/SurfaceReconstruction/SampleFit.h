@@ -42,6 +42,11 @@ struct SampleFitParameters
   double NeighbourhoodScale = 3.0;
   /// ... and at least this many samples.
   std::size_t MinimumNeighbours = 48;
+  /// The length unit (feature size, input units): an edge longer than it is not split
+  /// (such a chord spans a gap or a hole rather than following the surface), and a
+  /// midpoint moves by at most the band plus L^2 / (4 unit), twice the sag of a chord of
+  /// length L on a surface of curvature 1 / unit. <= 0: no such limits.
+  double FeatureSize = 0.0;
   /// false: the least-squares intercept alone (non-uniform noise, trimming on).
   bool UniformNoise = true;
   unsigned Threads = 0;
