@@ -113,6 +113,7 @@ int vtkCoconeNoisySurface::RequestData(
   parameters.Cocone.Theta = vtkMath::RadiansFromDegrees(this->CoconeAngle);
   parameters.Cocone.MaxTheta = vtkMath::RadiansFromDegrees(this->MaxCoconeAngle);
   parameters.Cocone.SharpAngle = vtkMath::RadiansFromDegrees(this->SharpEdgeAngle);
+  parameters.Fit.FitCentres = this->FitToSamples;
   parameters.Fit.FitVertices = this->FitToSamples;
   parameters.Fit.SubdivisionLevels = this->SubdivisionLevels;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;

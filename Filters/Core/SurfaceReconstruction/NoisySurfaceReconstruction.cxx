@@ -299,9 +299,18 @@ bool IsClosed(const SurfaceReconstructionResult& result)
     result.Cocone.OrientationConflicts == 0;
 }
 
+SampleFitParameters FitParameters(const SurfaceReconstructionParameters& parameters, double unit)
+{
+  SampleFitParameters fit = parameters.Fit;
+  fit.UniformNoise = !(parameters.Estimation.TrimmingFraction > 0.0);
+  fit.Threads = parameters.Estimation.Threads;
+  fit.FeatureSize = unit;
+  return fit;
+}
+
 /// Point estimation, pruning, Cocone and manifold extraction at one length unit; progress
 /// runs from begin to end.
-SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples,
+SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const KdTree<3>& sampleTree,
   const SurfaceReconstructionParameters& parameters, double unit, const ProgressCallback& outer,
   double begin, double end)
 {
@@ -334,7 +343,22 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples,
       centerOf.push_back(i);
     }
   }
-  const double coconeBegin = 0.6;
+  double coconeBegin = 0.6;
+  if (parameters.Fit.FitCentres)
+  {
+    // Beyond the thesis: where refined tubes hold few samples the cylinders' axes are off
+    // by more than Cocone's angle (bunny, 1e5 samples: 12 degrees on average, 19 at the
+    // 90th percentile); the fitted height function's normal is the better estimate.
+    std::vector<FitVertex> vertices(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      vertices[i].TubeRadius = result.Centers[centerOf[i]].Width;
+      vertices[i].HalfHeight = 0.5 * result.Centers[centerOf[i]].Height;
+      vertices[i].Center = centerOf[i];
+    }
+    FitPointsToSamples(samples, sampleTree, points, normals, vertices, FitParameters(parameters, unit), progress, 0.6, 0.65);
+    coconeBegin = 0.65;
+  }
   auto coconeProgress = [&](double f) { return !progress || progress(coconeBegin + 0.9 * (1.0 - coconeBegin) * f); };
   const CoconeParameters& cocone = parameters.Cocone;
   const double maxTheta = std::max(cocone.Theta, cocone.MaxTheta);
@@ -443,6 +467,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   const SampleFitParameters& fitting = parameters.Fit;
   const bool fit = fitting.FitVertices || fitting.SubdivisionLevels > 0;
+  const KdTree<3> tree(samples); // for the fits
   // Progress: the fit takes the last tenth.
   const double reconstructionEnd = fit ? 0.9 : 1.0;
   const ProgressCallback progress = [&](double f) { return !outerProgress || outerProgress(reconstructionEnd * f); };
@@ -465,11 +490,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   // Progress: 70% of what is left to the first run, 30% to the retry.
   const double split = begin + 0.7 * (1.0 - begin);
   SurfaceReconstructionResult result =
-    ReconstructAtUnit(samples, parameters, unit, progress, begin, estimated ? split : 1.0);
+    ReconstructAtUnit(samples, tree, parameters, unit, progress, begin, estimated ? split : 1.0);
   result.FeatureSizeEstimated = estimated;
   if (estimated && !IsClosed(result))
   {
-    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, parameters, 0.5 * unit, progress, split, 1.0);
+    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, tree, parameters, 0.5 * unit, progress, split, 1.0);
     if (IsClosed(retry) && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
     {
       retry.FeatureSizeEstimated = true;
@@ -480,7 +505,6 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   if (fit && !result.Surface.Triangles.empty())
   {
-    const KdTree<3> tree(samples);
     std::vector<FitVertex> vertices(result.Surface.Points.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)
     {
@@ -489,11 +513,8 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       vertices[v].HalfHeight = 0.5 * c.Height;
       vertices[v].Center = result.SurfaceCenter[v];
     }
-    SampleFitParameters fitParameters = fitting;
-    fitParameters.UniformNoise = !(parameters.Estimation.TrimmingFraction > 0.0);
-    fitParameters.Threads = parameters.Estimation.Threads;
-    fitParameters.FeatureSize = result.FeatureSize;
-    FitSurfaceToSamples(samples, tree, result.Surface, vertices, fitParameters, outerProgress, reconstructionEnd, 1.0);
+    FitSurfaceToSamples(samples, tree, result.Surface, vertices, FitParameters(parameters, result.FeatureSize),
+      outerProgress, reconstructionEnd, 1.0);
     result.SurfaceCenter.resize(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)
     {

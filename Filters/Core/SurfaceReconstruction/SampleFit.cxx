@@ -29,6 +29,7 @@ struct HeightFit
 {
   double Height = 0.0;
   double Deviation = INFINITY; ///< standard deviation of Height under the noise model
+  Vec3 Normal = Vec3::Zero();  ///< of the fitted height function at the foot of c (zero: no fit)
 };
 
 /// Height along n (|n| = 1) at which the samples around c put the surface, bounded by
@@ -164,7 +165,9 @@ HeightFit FitHeight(const PointList<3>& samples, const KdTree<3>& tree, const Ve
   // A few tube samples can make the cylinder much thinner than the band: the bound is at
   // least the band's thickness.
   const double bound = std::max(maxMove, 2.0 * halfBand);
-  return { std::clamp(height, -bound, bound), std::sqrt(std::max(0.0, variance)) * halfBand };
+  // The fitted surface z = q(x, y) has the normal n - q_x u - q_y w at the origin.
+  const Vec3 fittedNormal = (n - coefficients[1] * u - coefficients[2] * w).normalized();
+  return { std::clamp(height, -bound, bound), std::sqrt(std::max(0.0, variance)) * halfBand, fittedNormal };
 }
 
 /// Splits every triangle along its split edges (midpoint[e] set), keeping orientation and
@@ -228,6 +231,31 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
   return split;
 }
 } // namespace
+
+void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, PointList<3>& points,
+  PointList<3>& normals, const std::vector<FitVertex>& vertices, const SampleFitParameters& parameters,
+  const ProgressCallback& progress, double progressBegin, double progressEnd)
+{
+  ParallelFor(
+    points.size(),
+    [&](std::size_t i) {
+      // Two rounds: the second fits in the frame of the first's normal (a normal off by
+      // 20 degrees tilts the first frame's quadratic model).
+      for (int round = 0; round < 2; ++round)
+      {
+        const double bound = 2.0 * vertices[i].HalfHeight;
+        const HeightFit fit =
+          FitHeight(samples, sampleTree, points[i], normals[i], vertices[i].TubeRadius, bound, parameters);
+        if (!(fit.Normal.squaredNorm() > 0.0) || !fit.Normal.allFinite())
+        {
+          return;
+        }
+        points[i] += fit.Height * normals[i];
+        normals[i] = fit.Normal;
+      }
+    },
+    progress, progressBegin, progressEnd, parameters.Threads);
+}
 
 void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, TriangleMesh& surface,
   std::vector<FitVertex>& vertices, const SampleFitParameters& parameters, const ProgressCallback& progress,

@@ -36,7 +36,10 @@ struct SampleFitParameters
   /// 1-to-2, 3 or 4 by their split edges.
   int SubdivisionLevels = 1;
   double SplitSignificance = 3.0;
-  /// Move the Cocone vertices (the selected centres) to the fitted height too.
+  /// Before Cocone: the selected centres moved to the fitted height and their normals
+  /// replaced by the fit's (FitPointsToSamples).
+  bool FitCentres = true;
+  /// After Cocone: its vertices moved to the fitted height along the mesh normals.
   bool FitVertices = true;
   /// The fit's neighbourhood: this many tube radii around the point...
   double NeighbourhoodScale = 3.0;
@@ -63,6 +66,13 @@ struct FitVertex
   std::uint32_t Center = 0;
   static constexpr std::uint32_t NewVertex = ~std::uint32_t(0);
 };
+
+/// Points with rough unit normals (the selected centres, before Cocone) fitted to the
+/// samples in place: each normal becomes the fitted height function's normal and each
+/// point moves to its height (two rounds). Throws Aborted when progress returns false.
+void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, PointList<3>& points,
+  PointList<3>& normals, const std::vector<FitVertex>& vertices, const SampleFitParameters& parameters,
+  const ProgressCallback& progress = nullptr, double progressBegin = 0.0, double progressEnd = 1.0);
 
 /// Fits `surface` to the samples in place (points, triangles, and `vertices` parallel to
 /// the points). Throws Aborted when progress returns false.
