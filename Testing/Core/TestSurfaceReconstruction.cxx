@@ -489,6 +489,10 @@ TEST(SurfaceReconstruction, TrimmingSurvivesFivePercentOutliers)
   EXPECT_EQ(trimmed.Topology.EulerCharacteristic, 0);
   EXPECT_GT(trimmed.OutlierCount, 0u);
   const Quality q = Measure(torus, trimmed);
+  const Quality p = Measure(torus, plain);
+  std::cout << "5% outliers, Hausdorff/diag " << p.Distance.Hausdorff / p.Diagonal << " -> "
+            << q.Distance.Hausdorff / q.Diagonal << ", mean/diag " << p.Distance.Mean / p.Diagonal << " -> "
+            << q.Distance.Mean / q.Diagonal << "\n";
   EXPECT_LT(q.Distance.Hausdorff / q.Diagonal, 0.005);
   EXPECT_LT(q.Distance.Mean / q.Diagonal, 0.001);
 }
