@@ -340,9 +340,9 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
       v.Center = FitVertex::NewVertex;
       vertices.push_back(v);
     }
-    if (surface.Points.size() == vertices.size() && std::none_of(significant.begin(), significant.end(), [](char x) { return x != 0; }))
+    if (std::none_of(significant.begin(), significant.end(), [](char x) { return x != 0; }))
     {
-      break;
+      break; // nothing sags: later levels would see the same mesh
     }
     surface.Triangles = SplitTriangles(surface, keys, midpoint);
   }
