@@ -12,9 +12,9 @@
  * within PruningScale * r_p^PruningExponent) and Cocone, with the estimated normals in
  * place of the poles, triangulates the survivors; manifold extraction deletes triangles
  * at sharp edges and keeps the outer boundary of each component. Beyond the thesis
- * (FitToSamples, SubdivisionLevels) the surface is then fitted to the samples: its
- * vertices move along the normal to a local fit of the samples and each 1-to-4
- * subdivision adds fitted vertices (topology unchanged).
+ * (FitToSamples, SubdivisionLevels) the centres and then the surface are fitted to the
+ * samples, and edges whose fitted midpoint is significantly off the chord are split
+ * (topology unchanged).
  *
  * Lengths are in units of the minimum local feature size, FeatureSize (0 = estimate it
  * from the data: see README). The output does not depend on the position, orientation
@@ -151,10 +151,12 @@ public:
 
   ///@{
   /**
-   * Beyond the thesis: move every Cocone vertex (a selected centre) along the mesh
-   * normal to where a local fit of the samples puts the surface (a weighted quadratic
-   * least-squares fit combined with the midrange of the samples in the centre's tube).
-   * Default on; off keeps the centres (the thesis's output).
+   * Beyond the thesis: fit to the samples (a weighted quadratic least-squares fit
+   * combined with the midrange of the samples in the centre's tube). Before Cocone the
+   * selected centres move to the fitted surface and take its normal (the cylinders' axes
+   * are off by more than Cocone's angle where tubes hold few samples); after it every
+   * vertex moves along the mesh normal. Default on; off keeps the centres and their
+   * estimated normals (the thesis).
    */
   vtkSetMacro(FitToSamples, bool);
   vtkGetMacro(FitToSamples, bool);
@@ -163,9 +165,10 @@ public:
 
   ///@{
   /**
-   * Beyond the thesis: 1-to-4 subdivisions of the surface, each new vertex fitted to the
-   * samples like the others (4^k times the triangles). Default 1; 0 for the thesis's
-   * output.
+   * Beyond the thesis: rounds of edge splitting. Each fits every edge's midpoint to the
+   * samples and splits the edges whose fit is more than 3 standard deviations off the
+   * chord (the chord cuts the curvature there); triangles split 1-to-2, 3 or 4.
+   * Default 1; 0 for the thesis's output.
    */
   vtkSetClampMacro(SubdivisionLevels, int, 0, 3);
   vtkGetMacro(SubdivisionLevels, int);

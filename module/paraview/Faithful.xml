@@ -420,7 +420,7 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation short_help="Move the surface's vertices onto a local fit of the samples.">
-          Beyond the thesis: every vertex (a selected centre) moves along the mesh normal to where a weighted quadratic fit of the nearby samples, combined with the midrange of the samples in its tube, puts the surface. Off keeps the centres (the thesis).
+          Beyond the thesis: a weighted quadratic fit of the nearby samples, combined with the midrange of the samples in the centre's tube. Before Cocone the selected centres move onto it and take its normal; after it every vertex moves along the mesh normal. Off keeps the centres and their estimated normals (the thesis).
         </Documentation>
       </IntVectorProperty>
 
@@ -430,8 +430,8 @@
                          number_of_elements="1"
                          default_values="1">
         <IntRangeDomain name="range" min="0" max="3"/>
-        <Documentation short_help="1-to-4 subdivisions of the surface, new vertices fitted to the samples.">
-          Beyond the thesis: each level splits every triangle in four and fits the new vertices to the samples; the topology is unchanged. 0 is the thesis's output.
+        <Documentation short_help="Rounds of splitting the edges that sag, new vertices fitted to the samples.">
+          Beyond the thesis: each round fits every edge's midpoint to the samples and splits the edges whose fit is significantly off the chord (triangles split 1-to-2, 3 or 4); the topology is unchanged. 0 is the thesis's output.
         </Documentation>
       </IntVectorProperty>
 
