@@ -73,14 +73,17 @@ TEST(SampleFit, FlatSamplesMoveTheVerticesOntoThePlaneAndSplitNoEdge)
   }
   const PointList<3> samples = HeightSamples(20000, 0.0, Flat, 1);
   const KdTree<3> tree(samples);
+  PointList<3> normals;
   std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.03, 0.005);
   const std::size_t triangles = mesh.Triangles.size();
-  FitSurfaceToSamples(samples, tree, mesh, vertices, SampleFitParameters{});
+  FitSurfaceToSamples(samples, tree, mesh, vertices, normals, SampleFitParameters{});
   EXPECT_EQ(mesh.Triangles.size(), triangles);
   EXPECT_EQ(mesh.Points.size(), 81u);
-  for (const Vec3& p : mesh.Points)
+  ASSERT_EQ(normals.size(), mesh.Points.size());
+  for (std::size_t v = 0; v < mesh.Points.size(); ++v)
   {
-    EXPECT_NEAR(p.z(), 0.0, 1e-9);
+    EXPECT_NEAR(mesh.Points[v].z(), 0.0, 1e-9);
+    EXPECT_NEAR(normals[v].z(), 1.0, 1e-9); // the plane's, oriented like the mesh
   }
 }
 
@@ -99,10 +102,11 @@ TEST(SampleFit, NoisyFlatSamplesBringTheVerticesCloser)
     p.z() = noise(random);
     before += std::abs(p.z());
   }
+  PointList<3> normals;
   std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.01, delta);
   SampleFitParameters parameters;
   parameters.SubdivisionLevels = 0;
-  FitSurfaceToSamples(samples, tree, mesh, vertices, parameters);
+  FitSurfaceToSamples(samples, tree, mesh, vertices, normals, parameters);
   double after = 0.0;
   for (const Vec3& p : mesh.Points)
   {
@@ -136,8 +140,9 @@ TEST(SampleFit, IcosahedronOnSphereSamplesSplitsEveryEdgeOntoTheSphere)
     samples.push_back(Vec3(normal(random), normal(random), normal(random)).normalized());
   }
   const KdTree<3> tree(samples);
+  PointList<3> normals;
   std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.02, 0.0);
-  FitSurfaceToSamples(samples, tree, mesh, vertices, SampleFitParameters{});
+  FitSurfaceToSamples(samples, tree, mesh, vertices, normals, SampleFitParameters{});
   ASSERT_EQ(mesh.Points.size(), 42u);
   ASSERT_EQ(mesh.Triangles.size(), 80u);
   const MeshTopology topology = AnalyzeTopology(mesh.Triangles);
@@ -146,6 +151,7 @@ TEST(SampleFit, IcosahedronOnSphereSamplesSplitsEveryEdgeOntoTheSphere)
   for (std::size_t v = 0; v < mesh.Points.size(); ++v)
   {
     EXPECT_NEAR(mesh.Points[v].norm(), 1.0, 2e-3);
+    EXPECT_GT(normals[v].dot(mesh.Points[v].normalized()), std::cos(0.5 * 3.14159265358979 / 180.0)); // radial
     EXPECT_EQ(vertices[v].Center == FitVertex::NewVertex, v >= 12);
   }
   for (const Triangle& t : mesh.Triangles)
@@ -166,10 +172,11 @@ TEST(SampleFit, PartialSplitsStayConformingAndOriented)
   }
   const PointList<3> samples = HeightSamples(100000, 0.0, HalfBent, 5);
   const KdTree<3> tree(samples);
+  PointList<3> normals;
   std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.02, 0.0);
   SampleFitParameters parameters;
   parameters.SubdivisionLevels = 2;
-  FitSurfaceToSamples(samples, tree, mesh, vertices, parameters);
+  FitSurfaceToSamples(samples, tree, mesh, vertices, normals, parameters);
   EXPECT_GT(mesh.Points.size(), 81u);
   const MeshTopology topology = AnalyzeTopology(mesh.Triangles);
   EXPECT_EQ(topology.NonManifoldEdges, 0u);

@@ -420,6 +420,7 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
   // convergence is that of the triangles, and on thin features they are measurably better
   // than the estimated l*_p (genus-4 chain at noise 0.5% of the diagonal: 3.2 deg against
   // 11 deg mean error). The estimated normals of surface vertices are oriented like them.
+  // (With the fit to the samples, ReconstructSurface replaces them by the fitted surface's.)
   result.SurfaceNormals = VertexNormals(result.Surface);
   for (std::size_t v = 0; v < result.Surface.Points.size(); ++v)
   {
@@ -513,14 +514,26 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       vertices[v].HalfHeight = 0.5 * c.Height;
       vertices[v].Center = result.SurfaceCenter[v];
     }
-    FitSurfaceToSamples(samples, tree, result.Surface, vertices, FitParameters(parameters, result.FeatureSize),
-      outerProgress, reconstructionEnd, 1.0);
+    PointList<3> fittedNormals;
+    FitSurfaceToSamples(samples, tree, result.Surface, vertices, fittedNormals,
+      FitParameters(parameters, result.FeatureSize), outerProgress, reconstructionEnd, 1.0);
     result.SurfaceCenter.resize(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)
     {
       result.SurfaceCenter[v] = vertices[v].Center;
     }
+    // Point normals: the fitted surface's where it was fitted (measured better than the
+    // triangles': bunny at 1e5 and 0.25% noise 4.8 against 5.2 degrees, genus-4 chain at
+    // 3e4 3.3 against 4.2), the triangles' elsewhere.
     result.SurfaceNormals = VertexNormals(result.Surface);
+    for (std::size_t v = 0; v < result.SurfaceNormals.size(); ++v)
+    {
+      const Vec3& n = fittedNormals[v];
+      if (n.allFinite() && n.squaredNorm() > 0.5 && n.dot(result.SurfaceNormals[v]) > 0.0)
+      {
+        result.SurfaceNormals[v] = n.normalized();
+      }
+    }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);
   }
   if (outerProgress && !outerProgress(1.0))

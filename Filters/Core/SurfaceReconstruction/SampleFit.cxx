@@ -258,9 +258,10 @@ void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree
 }
 
 void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, TriangleMesh& surface,
-  std::vector<FitVertex>& vertices, const SampleFitParameters& parameters, const ProgressCallback& progress,
-  double progressBegin, double progressEnd)
+  std::vector<FitVertex>& vertices, PointList<3>& normals, const SampleFitParameters& parameters,
+  const ProgressCallback& progress, double progressBegin, double progressEnd)
 {
+  normals.assign(surface.Points.size(), Vec3::Zero());
   if (surface.Triangles.empty())
   {
     return;
@@ -270,18 +271,20 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
   if (parameters.FitVertices)
   {
     // A centre lies within the noise band of its cylinder: it moves by at most the band.
-    const PointList<3> normals = VertexNormals(surface);
+    const PointList<3> meshNormals = VertexNormals(surface);
     PointList<3> fitted(surface.Points.size());
     ParallelFor(
       fitted.size(),
       [&](std::size_t v) {
         const Vec3& c = surface.Points[v];
         fitted[v] = c;
-        if (normals[v].squaredNorm() > 0.0)
+        if (meshNormals[v].squaredNorm() > 0.0)
         {
-          const Vec3 n = normals[v].normalized();
+          const Vec3 n = meshNormals[v].normalized();
           const double bound = 2.0 * vertices[v].HalfHeight;
-          fitted[v] = c + n * FitHeight(samples, sampleTree, c, n, vertices[v].TubeRadius, bound, parameters).Height;
+          const HeightFit fit = FitHeight(samples, sampleTree, c, n, vertices[v].TubeRadius, bound, parameters);
+          fitted[v] = c + n * fit.Height;
+          normals[v] = fit.Normal;
         }
       },
       progress, progressBegin, progressBegin + span, parameters.Threads);
@@ -292,11 +295,12 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
     // Every edge's midpoint is fitted, with the normal interpolated from its ends; the
     // edge is split where the fit is significantly off the chord (the chord cuts the
     // curvature there), elsewhere a split would only add the fit's noise to the normals.
-    const PointList<3> normals = VertexNormals(surface);
+    const PointList<3> meshNormals = VertexNormals(surface);
     const EdgeIndex edges(surface.Triangles);
     std::vector<EdgeIndex::EdgeKey> keys;
     edges.ForEachEdge([&](EdgeIndex::EdgeKey key, auto, auto) { keys.push_back(key); });
     PointList<3> fitted(keys.size());
+    PointList<3> fittedNormal(keys.size(), Vec3::Zero());
     std::vector<char> significant(keys.size(), 0);
     ParallelFor(
       keys.size(),
@@ -304,7 +308,7 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
         const auto a = static_cast<std::uint32_t>(keys[e] >> 32);
         const auto b = static_cast<std::uint32_t>(keys[e] & 0xffffffffu);
         const Vec3 c = 0.5 * (surface.Points[a] + surface.Points[b]);
-        const Vec3 n = normals[a] + normals[b];
+        const Vec3 n = meshNormals[a] + meshNormals[b];
         fitted[e] = c;
         const double length = (surface.Points[a] - surface.Points[b]).norm();
         const double unit = parameters.FeatureSize;
@@ -317,6 +321,7 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
           const double tube = 0.5 * (vertices[a].TubeRadius + vertices[b].TubeRadius);
           const HeightFit fit = FitHeight(samples, sampleTree, c, n.normalized(), tube, bound, parameters);
           fitted[e] = c + n.normalized() * fit.Height;
+          fittedNormal[e] = fit.Normal;
           // (and not by rounding alone: a sag of a thousandth of the edge is negligible)
           significant[e] = std::abs(fit.Height) > std::max(parameters.SplitSignificance * fit.Deviation,
                                                     1e-3 * length);
@@ -334,6 +339,7 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
       const auto b = static_cast<std::uint32_t>(keys[e] & 0xffffffffu);
       midpoint[e] = static_cast<std::uint32_t>(surface.Points.size());
       surface.Points.push_back(fitted[e]);
+      normals.push_back(fittedNormal[e]);
       FitVertex v;
       v.TubeRadius = 0.5 * (vertices[a].TubeRadius + vertices[b].TubeRadius);
       v.HalfHeight = std::max(vertices[a].HalfHeight, vertices[b].HalfHeight);

@@ -75,8 +75,10 @@ void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree
   const ProgressCallback& progress = nullptr, double progressBegin = 0.0, double progressEnd = 1.0);
 
 /// Fits `surface` to the samples in place (points, triangles, and `vertices` parallel to
-/// the points). Throws Aborted when progress returns false.
+/// the points); `normals` receives, parallel to the points, the fitted surface's unit
+/// normal at each fitted vertex (oriented like the mesh), zero where no fit was made.
+/// Throws Aborted when progress returns false.
 void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, TriangleMesh& surface,
-  std::vector<FitVertex>& vertices, const SampleFitParameters& parameters,
+  std::vector<FitVertex>& vertices, PointList<3>& normals, const SampleFitParameters& parameters,
   const ProgressCallback& progress = nullptr, double progressBegin = 0.0, double progressEnd = 1.0);
 } // namespace faithful
