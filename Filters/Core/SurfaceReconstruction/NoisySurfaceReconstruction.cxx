@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <random>
 
 namespace faithful
@@ -308,9 +309,10 @@ SampleFitParameters FitParameters(const SurfaceReconstructionParameters& paramet
   return fit;
 }
 
-/// Point estimation, pruning, Cocone and manifold extraction at one length unit; progress
+/// Point estimation, pruning, Cocone and manifold extraction at one length unit (the
+/// centres fitted to the samples first when Fit.FitCentres, with sampleTree); progress
 /// runs from begin to end.
-SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const KdTree<3>& sampleTree,
+SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const KdTree<3>* sampleTree,
   const SurfaceReconstructionParameters& parameters, double unit, const ProgressCallback& outer,
   double begin, double end)
 {
@@ -344,7 +346,7 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
     }
   }
   double coconeBegin = 0.6;
-  if (parameters.Fit.FitCentres)
+  if (parameters.Fit.FitCentres && sampleTree)
   {
     // Beyond the thesis: where refined tubes hold few samples the cylinders' axes are off
     // by more than Cocone's angle (bunny, 1e5 samples: 12 degrees on average, 19 at the
@@ -356,7 +358,7 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
       vertices[i].HalfHeight = 0.5 * result.Centers[centerOf[i]].Height;
       vertices[i].Center = centerOf[i];
     }
-    FitPointsToSamples(samples, sampleTree, points, normals, vertices, FitParameters(parameters, unit), progress, 0.6, 0.65);
+    FitPointsToSamples(samples, *sampleTree, points, normals, vertices, FitParameters(parameters, unit), progress, 0.6, 0.65);
     coconeBegin = 0.65;
   }
   auto coconeProgress = [&](double f) { return !progress || progress(coconeBegin + 0.9 * (1.0 - coconeBegin) * f); };
@@ -468,7 +470,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   const SampleFitParameters& fitting = parameters.Fit;
   const bool fit = fitting.FitVertices || fitting.SubdivisionLevels > 0;
-  const KdTree<3> tree(samples); // for the fits
+  std::optional<KdTree<3>> fitTree; // for the fits only (the thesis's pipeline has none)
+  if (fit || fitting.FitCentres)
+  {
+    fitTree.emplace(samples);
+  }
   // Progress: the fit takes the last tenth.
   const double reconstructionEnd = fit ? 0.9 : 1.0;
   const ProgressCallback progress = [&](double f) { return !outerProgress || outerProgress(reconstructionEnd * f); };
@@ -491,11 +497,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   // Progress: 70% of what is left to the first run, 30% to the retry.
   const double split = begin + 0.7 * (1.0 - begin);
   SurfaceReconstructionResult result =
-    ReconstructAtUnit(samples, tree, parameters, unit, progress, begin, estimated ? split : 1.0);
+    ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, unit, progress, begin, estimated ? split : 1.0);
   result.FeatureSizeEstimated = estimated;
   if (estimated && !IsClosed(result))
   {
-    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, tree, parameters, 0.5 * unit, progress, split, 1.0);
+    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, 0.5 * unit, progress, split, 1.0);
     if (IsClosed(retry) && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
     {
       retry.FeatureSizeEstimated = true;
@@ -515,7 +521,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       vertices[v].Center = result.SurfaceCenter[v];
     }
     PointList<3> fittedNormals;
-    FitSurfaceToSamples(samples, tree, result.Surface, vertices, fittedNormals,
+    FitSurfaceToSamples(samples, *fitTree, result.Surface, vertices, fittedNormals,
       FitParameters(parameters, result.FeatureSize), outerProgress, reconstructionEnd, 1.0);
     result.SurfaceCenter.resize(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)
