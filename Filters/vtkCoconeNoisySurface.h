@@ -23,7 +23,8 @@
  *
  * Input: any vtkPointSet; only its points are used.
  * Output port 0: the triangle mesh, oriented with outward normals, point data Normals
- * (the fitted surface's with FitToSamples, else area-weighted from the triangles) and
+ * (area-weighted from the triangles, averaged with the fitted surface's normal with
+ * FitToSamples) and
  * SourceSampleId (the sample of the vertex's
  * centre, -1 for a subdivision vertex); field data FeatureSize,
  * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, Closed, Components,

@@ -528,16 +528,18 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     {
       result.SurfaceCenter[v] = vertices[v].Center;
     }
-    // Point normals: the fitted surface's where it was fitted (measured better than the
-    // triangles': bunny at 1e5 and 0.25% noise 4.8 against 5.2 degrees, genus-4 chain at
-    // 3e4 3.3 against 4.2), the triangles' elsewhere.
+    // Point normals: the mean of the fitted surface's and the triangles' where the vertex
+    // was fitted, the triangles' elsewhere. Mean errors measured (fitted / triangles /
+    // mean): bunny 1e5 0.25% noise 4.8 / 5.2 / 4.8 deg, 0.1% 3.2 / 3.2 / 3.0; genus-4
+    // chain 3e4 3.2 / 4.2 / 3.5; but the bunny at 1e4, whose fit neighbourhoods span its
+    // features, 7.5 / 6.4 / 6.5: the mean is never far from the better one.
     result.SurfaceNormals = VertexNormals(result.Surface);
     for (std::size_t v = 0; v < result.SurfaceNormals.size(); ++v)
     {
       const Vec3& n = fittedNormals[v];
       if (n.allFinite() && n.squaredNorm() > 0.5 && n.dot(result.SurfaceNormals[v]) > 0.0)
       {
-        result.SurfaceNormals[v] = n.normalized();
+        result.SurfaceNormals[v] = (n.normalized() + result.SurfaceNormals[v]).normalized();
       }
     }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);

@@ -69,9 +69,9 @@ struct SurfaceReconstructionResult
   /// The output, triangles oriented outwards: vertices are the selected centres (fitted to
   /// the samples unless Fit.FitVertices is off) and the subdivision's vertices.
   TriangleMesh Surface;
-  /// Unit normal at each surface vertex: the fitted surface's where the fit to the samples
-  /// ran (Fit), else area-weighted from the triangles; oriented like the triangles (the
-  /// estimated normals of the surface's centres are oriented like the triangles' too).
+  /// Unit normal at each surface vertex: area-weighted from the triangles, averaged with
+  /// the fitted surface's where the fit to the samples ran (Fit); oriented like the
+  /// triangles (so are the estimated normals of the surface's centres).
   PointList<3> SurfaceNormals;
   /// Centre index of each surface vertex; FitVertex::NewVertex for a vertex added by the
   /// subdivision of the fit.
