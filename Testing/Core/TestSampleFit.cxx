@@ -16,14 +16,12 @@ using namespace faithful;
 
 namespace
 {
-std::vector<FitVertex> Vertices(std::size_t n, double tube, double halfHeight)
+std::vector<FitVertex> Vertices(std::size_t n, double tube, double band)
 {
-  std::vector<FitVertex> vertices(n);
+  std::vector<FitVertex> vertices;
   for (std::uint32_t v = 0; v < n; ++v)
   {
-    vertices[v].TubeRadius = tube;
-    vertices[v].HalfHeight = halfHeight;
-    vertices[v].Center = v;
+    vertices.push_back(FitVertexOfCenter(tube, band, v));
   }
   return vertices;
 }
@@ -74,7 +72,7 @@ TEST(SampleFit, FlatSamplesMoveTheVerticesOntoThePlaneAndSplitNoEdge)
   const PointList<3> samples = HeightSamples(20000, 0.0, Flat, 1);
   const KdTree<3> tree(samples);
   PointList<3> normals;
-  std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.03, 0.005);
+  std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.03, 0.01);
   const std::size_t triangles = mesh.Triangles.size();
   FitSurfaceToSamples(samples, tree, mesh, vertices, normals, SampleFitParameters{});
   EXPECT_EQ(mesh.Triangles.size(), triangles);
@@ -103,7 +101,7 @@ TEST(SampleFit, NoisyFlatSamplesBringTheVerticesCloser)
     before += std::abs(p.z());
   }
   PointList<3> normals;
-  std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.01, delta);
+  std::vector<FitVertex> vertices = Vertices(mesh.Points.size(), 0.01, 2.0 * delta);
   SampleFitParameters parameters;
   parameters.SubdivisionLevels = 0;
   FitSurfaceToSamples(samples, tree, mesh, vertices, normals, parameters);

@@ -85,8 +85,7 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
     }
     if (count == 2)
     {
-      const auto a = static_cast<std::uint32_t>(key >> 32);
-      const auto b = static_cast<std::uint32_t>(key & 0xffffffffu);
+      const auto [a, b] = EdgeIndex::Ends(key);
       if (Direction(triangles[first->second], a, b) == Direction(triangles[(first + 1)->second], a, b))
       {
         topology.Orientable = false; // only "consistently oriented" here; refined below

@@ -103,6 +103,11 @@ public:
   {
     return a < b ? (static_cast<EdgeKey>(a) << 32) | b : (static_cast<EdgeKey>(b) << 32) | a;
   }
+  /// The two vertices of an edge key, smaller first.
+  static std::pair<std::uint32_t, std::uint32_t> Ends(EdgeKey key)
+  {
+    return { static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu) };
+  }
 
   explicit EdgeIndex(const std::vector<Triangle>& triangles)
   {

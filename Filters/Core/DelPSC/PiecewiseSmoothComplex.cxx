@@ -30,8 +30,7 @@ PiecewiseSmoothComplex ExtractPiecewiseSmoothComplex(
   auto find = [&](std::uint32_t x) { return FindRoot(parent, x); };
   std::map<std::uint32_t, std::vector<std::uint32_t>> featureNeighbours;
   edges.ForEachEdge([&](EdgeIndex::EdgeKey key, auto first, auto last) {
-    const auto a = static_cast<std::uint32_t>(key >> 32);
-    const auto b = static_cast<std::uint32_t>(key & 0xffffffffu);
+    const auto [a, b] = EdgeIndex::Ends(key);
     const std::size_t count = static_cast<std::size_t>(last - first);
     bool feature = false;
     if (count == 1)

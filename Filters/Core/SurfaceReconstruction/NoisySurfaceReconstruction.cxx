@@ -351,12 +351,10 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
     // Beyond the thesis: where refined tubes hold few samples the cylinders' axes are off
     // by more than Cocone's angle (bunny, 1e5 samples: 12 degrees on average, 19 at the
     // 90th percentile); the fitted height function's normal is the better estimate.
-    std::vector<FitVertex> vertices(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
+    std::vector<FitVertex> vertices;
+    for (const std::uint32_t i : centerOf)
     {
-      vertices[i].TubeRadius = result.Centers[centerOf[i]].Width;
-      vertices[i].HalfHeight = 0.5 * result.Centers[centerOf[i]].Height;
-      vertices[i].Center = centerOf[i];
+      vertices.push_back(FitVertexOfCenter(result.Centers[i].Width, result.Centers[i].Height, i));
     }
     FitPointsToSamples(samples, *sampleTree, points, normals, vertices, FitParameters(parameters, unit), progress, 0.6, 0.65);
     coconeBegin = 0.65;
@@ -512,13 +510,10 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   if (fit && !result.Surface.Triangles.empty())
   {
-    std::vector<FitVertex> vertices(result.Surface.Points.size());
-    for (std::size_t v = 0; v < vertices.size(); ++v)
+    std::vector<FitVertex> vertices;
+    for (const std::uint32_t i : result.SurfaceCenter)
     {
-      const CenterPoint<3>& c = result.Centers[result.SurfaceCenter[v]];
-      vertices[v].TubeRadius = c.Width;
-      vertices[v].HalfHeight = 0.5 * c.Height;
-      vertices[v].Center = result.SurfaceCenter[v];
+      vertices.push_back(FitVertexOfCenter(result.Centers[i].Width, result.Centers[i].Height, i));
     }
     PointList<3> fittedNormals;
     FitSurfaceToSamples(samples, *fitTree, result.Surface, vertices, fittedNormals,

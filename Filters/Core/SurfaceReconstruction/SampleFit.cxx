@@ -23,6 +23,7 @@ struct Neighbour
   double Height; ///< along the normal
   double Weight;
   double Lateral2; ///< squared distance to the normal line
+  double Residual; ///< |height - fit| after the first pass
 };
 
 struct HeightFit
@@ -105,9 +106,10 @@ HeightFit FitHeight(const PointList<3>& samples, const KdTree<3>& tree, const Ve
     // Under uniform noise the median absolute residual is half the band: samples beyond
     // 2.5 of it belong to another sheet or are outliers.
     residuals.clear();
-    for (const Neighbour& q : around)
+    for (Neighbour& q : around)
     {
-      residuals.push_back(std::abs(q.Height - q.Basis.dot(coefficients)));
+      q.Residual = std::abs(q.Height - q.Basis.dot(coefficients));
+      residuals.push_back(q.Residual);
     }
     std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
     halfBand = 2.0 * residuals[residuals.size() / 2];
@@ -115,7 +117,7 @@ HeightFit FitHeight(const PointList<3>& samples, const KdTree<3>& tree, const Ve
     std::size_t kept = 0;
     for (Neighbour& q : around)
     {
-      if (std::abs(q.Height - q.Basis.dot(coefficients)) > cut)
+      if (q.Residual > cut)
       {
         q.Weight = 0.0;
       }
@@ -243,7 +245,7 @@ void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree
       // 20 degrees tilts the first frame's quadratic model).
       for (int round = 0; round < 2; ++round)
       {
-        const double bound = 2.0 * vertices[i].HalfHeight;
+        const double bound = vertices[i].Band;
         const HeightFit fit =
           FitHeight(samples, sampleTree, points[i], normals[i], vertices[i].TubeRadius, bound, parameters);
         if (!(fit.Normal.squaredNorm() > 0.0) || !fit.Normal.allFinite())
@@ -281,7 +283,7 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
         if (meshNormals[v].squaredNorm() > 0.0)
         {
           const Vec3 n = meshNormals[v].normalized();
-          const double bound = 2.0 * vertices[v].HalfHeight;
+          const double bound = vertices[v].Band;
           const HeightFit fit = FitHeight(samples, sampleTree, c, n, vertices[v].TubeRadius, bound, parameters);
           fitted[v] = c + n * fit.Height;
           normals[v] = fit.Normal;
@@ -299,14 +301,23 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
     const EdgeIndex edges(surface.Triangles);
     std::vector<EdgeIndex::EdgeKey> keys;
     edges.ForEachEdge([&](EdgeIndex::EdgeKey key, auto, auto) { keys.push_back(key); });
+    // A midpoint's tube is the mean of its ends', its band the thicker one.
+    std::vector<FitVertex> midpoints(keys.size());
+    for (std::size_t e = 0; e < keys.size(); ++e)
+    {
+      const auto [a, b] = EdgeIndex::Ends(keys[e]);
+      midpoints[e].TubeRadius = 0.5 * (vertices[a].TubeRadius + vertices[b].TubeRadius);
+      midpoints[e].Band = std::max(vertices[a].Band, vertices[b].Band);
+      midpoints[e].Center = FitVertex::NewVertex;
+    }
     PointList<3> fitted(keys.size());
     PointList<3> fittedNormal(keys.size(), Vec3::Zero());
     std::vector<char> significant(keys.size(), 0);
     ParallelFor(
       keys.size(),
       [&](std::size_t e) {
-        const auto a = static_cast<std::uint32_t>(keys[e] >> 32);
-        const auto b = static_cast<std::uint32_t>(keys[e] & 0xffffffffu);
+        const auto [a, b] = EdgeIndex::Ends(keys[e]);
+        const FitVertex& m = midpoints[e];
         const Vec3 c = 0.5 * (surface.Points[a] + surface.Points[b]);
         const Vec3 n = meshNormals[a] + meshNormals[b];
         fitted[e] = c;
@@ -317,9 +328,7 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
           // The band plus twice the sag of the chord on a surface of curvature 1 / unit
           // (without a unit: of a chord bent by 60 degrees).
           const double sag = unit > 0.0 ? length * length / (4.0 * unit) : 0.25 * length;
-          const double bound = 2.0 * std::max(vertices[a].HalfHeight, vertices[b].HalfHeight) + sag;
-          const double tube = 0.5 * (vertices[a].TubeRadius + vertices[b].TubeRadius);
-          const HeightFit fit = FitHeight(samples, sampleTree, c, n.normalized(), tube, bound, parameters);
+          const HeightFit fit = FitHeight(samples, sampleTree, c, n.normalized(), m.TubeRadius, m.Band + sag, parameters);
           fitted[e] = c + n.normalized() * fit.Height;
           fittedNormal[e] = fit.Normal;
           // (and not by rounding alone: a sag of a thousandth of the edge is negligible)
@@ -335,16 +344,10 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
       {
         continue;
       }
-      const auto a = static_cast<std::uint32_t>(keys[e] >> 32);
-      const auto b = static_cast<std::uint32_t>(keys[e] & 0xffffffffu);
       midpoint[e] = static_cast<std::uint32_t>(surface.Points.size());
       surface.Points.push_back(fitted[e]);
       normals.push_back(fittedNormal[e]);
-      FitVertex v;
-      v.TubeRadius = 0.5 * (vertices[a].TubeRadius + vertices[b].TubeRadius);
-      v.HalfHeight = std::max(vertices[a].HalfHeight, vertices[b].HalfHeight);
-      v.Center = FitVertex::NewVertex;
-      vertices.push_back(v);
+      vertices.push_back(midpoints[e]);
     }
     if (std::none_of(significant.begin(), significant.end(), [](char x) { return x != 0; }))
     {

@@ -56,16 +56,23 @@ struct SampleFitParameters
 };
 
 /// What is known of each surface vertex before the fit: the radius of the refined tube of
-/// its centre and half its cylinder's height (the local half-thickness of the noise band,
-/// which bounds how far a vertex may move).
+/// its centre and its cylinder's height (the local thickness of the noise band, which
+/// bounds how far the vertex may move).
 struct FitVertex
 {
   double TubeRadius = 0.0;
-  double HalfHeight = 0.0;
+  double Band = 0.0;
   /// The centre the vertex came from, or NewVertex for a subdivision vertex.
   std::uint32_t Center = 0;
   static constexpr std::uint32_t NewVertex = ~std::uint32_t(0);
 };
+
+/// The FitVertex of a vertex at centre `index` of tube radius `width` and cylinder height
+/// `height` (CenterPoint::Width, ::Height).
+inline FitVertex FitVertexOfCenter(double width, double height, std::uint32_t index)
+{
+  return { width, height, index };
+}
 
 /// Points with rough unit normals (the selected centres, before Cocone) fitted to the
 /// samples in place: each normal becomes the fitted height function's normal and each
