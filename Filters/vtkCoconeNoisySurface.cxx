@@ -60,8 +60,9 @@ void vtkCoconeNoisySurface::UseThesisConstants()
   this->EstimateAllCenters = true;
   this->CoconeAngle = 22.5;
   this->MaxCoconeAngle = 0.0;
-  this->FitToSamples = false;
-  this->SubdivisionLevels = 0;
+  const faithful::SampleFitParameters none = faithful::SampleFitParameters::None();
+  this->FitToSamples = none.FitVertices;
+  this->SubdivisionLevels = none.SubdivisionLevels;
   this->Modified();
 }
 

@@ -328,9 +328,7 @@ TEST(SurfaceReconstruction, NoiseFreeSampleGivesFEquals2VMinus4)
   // Cocone's own output: the vertices are the selected centres (no fit, no subdivision).
   const test::SurfaceSample sample = test::SampleSurface(test::Sphere(), 20000, 0.0, 8);
   SurfaceReconstructionParameters parameters;
-  parameters.Fit.FitCentres = false;
-  parameters.Fit.FitVertices = false;
-  parameters.Fit.SubdivisionLevels = 0;
+  parameters.Fit = SampleFitParameters::None();
   const SurfaceReconstructionResult result = ReconstructSurface(sample.Clean, parameters);
   EXPECT_TRUE(result.Topology.IsClosedManifold());
   EXPECT_EQ(result.Surface.Triangles.size(), 2 * result.Topology.Vertices - 4);
@@ -352,9 +350,7 @@ TEST(SurfaceReconstruction, FitToSamplesKeepsTheTopologyAndComesCloser)
   // vertices along the mesh normals and splits the chords that cut the curvature.
   const test::SurfaceSample sample = ThesisSample(test::Torus(), 30000, 0.005, 6);
   SurfaceReconstructionParameters thesis;
-  thesis.Fit.FitCentres = false;
-  thesis.Fit.FitVertices = false;
-  thesis.Fit.SubdivisionLevels = 0;
+  thesis.Fit = SampleFitParameters::None();
   const SurfaceReconstructionResult centres = ReconstructSurface(sample.Noisy, thesis);
   const SurfaceReconstructionResult fitted = ReconstructSurface(sample.Noisy, SurfaceReconstructionParameters{});
   ASSERT_TRUE(centres.Topology.IsClosedManifold());
@@ -411,9 +407,7 @@ TEST(SurfaceReconstruction, ThesisModeEstimatesEveryCentre)
   const test::SurfaceSample sample = ThesisSample(test::Sphere(), 8000, 0.005);
   SurfaceReconstructionParameters parameters;
   parameters.EstimateAllCenters = true;
-  parameters.Fit.FitCentres = false; // the vertices are the selected centres
-  parameters.Fit.FitVertices = false;
-  parameters.Fit.SubdivisionLevels = 0;
+  parameters.Fit = SampleFitParameters::None(); // the vertices are the selected centres
   const SurfaceReconstructionResult result = ReconstructSurface(sample.Noisy, parameters);
   EXPECT_EQ(result.Centers.size(), sample.Noisy.size());
   EXPECT_TRUE(result.Topology.IsClosedManifold());

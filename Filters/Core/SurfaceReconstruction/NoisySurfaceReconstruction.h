@@ -43,10 +43,11 @@ struct SurfaceReconstructionParameters
   /// one estimates one centre per selected point instead of n.
   bool EstimateAllCenters = false;
   CoconeParameters Cocone;
-  /// Beyond the thesis: the extracted surface fitted to the samples (vertices moved,
-  /// SubdivisionLevels 1-to-4 splits). The thesis's output is FitVertices = false and
-  /// SubdivisionLevels = 0 (vertices are the selected centres). UniformNoise and Threads
-  /// are taken from Estimation (TrimmingFraction = 0 means uniform noise).
+  /// Beyond the thesis: the fit to the samples (the selected centres and their normals
+  /// before Cocone, the extracted surface's vertices after it, SubdivisionLevels rounds of
+  /// splitting the edges that sag). SampleFitParameters::None() is the thesis's output
+  /// (vertices are the selected centres). UniformNoise, Threads and FeatureSize are set
+  /// here from Estimation (TrimmingFraction = 0 means uniform noise) and the unit used.
   SampleFitParameters Fit;
   /// Rounds of the feature-size estimate when Estimation.FeatureSize <= 0.
   int FeatureSizeIterations = 2;

@@ -30,6 +30,17 @@ class KdTree;
 
 struct SampleFitParameters
 {
+  /// No fit at all: the thesis's output (vertices are the selected centres with their
+  /// estimated normals).
+  static SampleFitParameters None()
+  {
+    SampleFitParameters none;
+    none.SubdivisionLevels = 0;
+    none.FitCentres = false;
+    none.FitVertices = false;
+    return none;
+  }
+
   /// Rounds of subdivision (0: none). Each fits the midpoint of every edge and splits
   /// the edges whose fitted midpoint is more than SplitSignificance standard deviations
   /// of the fit off the chord (the chord cuts the curvature there); triangles are split
