@@ -563,3 +563,30 @@ TEST(SurfaceReconstruction, ProgressCanAbort)
   int calls = 0;
   EXPECT_THROW(ReconstructSurface(sample.Noisy, SurfaceReconstructionParameters{}, [&](double) { return ++calls < 3; }), Aborted);
 }
+
+namespace faithful
+{
+TEST(SurfaceReconstruction, RepairSurfaceMakesASparseExtractionManifold)
+{
+  // 300 samples of a torus are too few for the walk: its output has non-manifold edges.
+  // RepairSurface (off by default) keeps the flattest pair at each, one component.
+  const test::SurfaceSample sample = test::SampleSurface(test::Torus(), 300, 0.003, 5);
+  SurfaceReconstructionParameters parameters;
+  const SurfaceReconstructionResult plain = ReconstructSurface(sample.Noisy, parameters);
+  ASSERT_GT(plain.Topology.NonManifoldEdges, 0u) << "the case no longer needs the repair";
+  parameters.RepairSurface = true;
+  const SurfaceReconstructionResult repaired = ReconstructSurface(sample.Noisy, parameters);
+  EXPECT_EQ(repaired.Topology.NonManifoldEdges, 0u);
+  EXPECT_EQ(repaired.Topology.NonManifoldVertices, 0u);
+  EXPECT_EQ(repaired.Topology.Components, 1u);
+  EXPECT_TRUE(repaired.Topology.Orientable);
+  EXPECT_GT(repaired.Cocone.RemovedNonManifold, 0u);
+  EXPECT_LE(repaired.Cocone.RemovedNonManifold, 20u);
+  bool warned = false;
+  for (const std::string& warning : repaired.Warnings)
+  {
+    warned |= warning.find("repaired") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+}
+} // namespace faithful

@@ -159,3 +159,94 @@ TEST(OrientConsistently, FlippedCubeWithAFinAndADegenerateTriangle)
   }
 }
 } // namespace faithful
+
+namespace faithful
+{
+TEST(MakeManifold, SplitsAPinchedVertexAndKeepsEveryTriangle)
+{
+  TriangleMesh first = test::UnitCube();
+  PointList<3> points = first.Points;
+  std::vector<Triangle> triangles = first.Triangles;
+  // A second cube whose vertex 7 is the first cube's vertex 0.
+  for (std::uint32_t i = 0; i < 7; ++i)
+  {
+    points.push_back(first.Points[i] - Vec3(1.0, 1.0, 1.0));
+  }
+  for (Triangle t : first.Triangles)
+  {
+    for (std::uint32_t& v : t)
+    {
+      v = v == 7 ? 0u : v + 8;
+    }
+    triangles.push_back(t);
+  }
+  std::vector<std::uint32_t> copyOf;
+  EXPECT_EQ(MakeManifold(points, triangles, copyOf, 20), 0u);
+  ASSERT_EQ(points.size(), 16u);
+  ASSERT_EQ(copyOf.size(), 1u);
+  EXPECT_EQ(copyOf[0], 0u);
+  EXPECT_EQ(points[15], points[0]);
+  EXPECT_EQ(triangles.size(), 24u);
+  const MeshTopology topology = AnalyzeTopology(triangles);
+  EXPECT_TRUE(topology.IsClosedManifold());
+  EXPECT_EQ(topology.Components, 2u);
+  EXPECT_EQ(topology.EulerCharacteristic, 4);
+}
+
+TEST(MakeManifold, KeepsOnePairAtAnEdgeOfThree)
+{
+  // Of the three triangles at the cube's edge y = z = 0 one goes (the pair kept traverses
+  // the edge both ways and bends least); what is left is an oriented manifold with
+  // boundary, and no piece of fewer than 20 triangles is cut off but the whole mesh.
+  const TriangleMesh fin = test::CubeWithFin();
+  PointList<3> points = fin.Points;
+  std::vector<Triangle> triangles = fin.Triangles;
+  ASSERT_EQ(AnalyzeTopology(triangles).NonManifoldEdges, 1u);
+  std::vector<std::uint32_t> copyOf;
+  const std::size_t removed = MakeManifold(points, triangles, copyOf, 1);
+  EXPECT_EQ(removed, 1u);
+  EXPECT_EQ(triangles.size(), fin.Triangles.size() - 1);
+  const MeshTopology topology = AnalyzeTopology(triangles);
+  EXPECT_EQ(topology.NonManifoldEdges, 0u);
+  EXPECT_EQ(topology.NonManifoldVertices, 0u);
+  EXPECT_TRUE(topology.Orientable);
+  EXPECT_EQ(topology.Components, 1u);
+}
+
+TEST(FillSmallHoles, ClosesAMissingFaceOrientedLikeTheMesh)
+{
+  TriangleMesh cube = test::UnitCube();
+  cube.Triangles.erase(cube.Triangles.begin(), cube.Triangles.begin() + 2); // the face z = 0
+  ASSERT_EQ(AnalyzeTopology(cube.Triangles).BoundaryEdges, 4u);
+  EXPECT_EQ(FillSmallHoles(cube.Points, cube.Triangles, 8, 2.0, 2.0, 0.7), 1u);
+  const MeshTopology topology = AnalyzeTopology(cube.Triangles);
+  EXPECT_TRUE(topology.IsClosedManifold());
+  EXPECT_TRUE(topology.Orientable);
+  EXPECT_EQ(topology.EulerCharacteristic, 2);
+  EXPECT_EQ(cube.Triangles.size(), 12u);
+  // Least area: two triangles in the face's plane, facing out (-z) like the rest.
+  for (std::size_t t = 10; t < 12; ++t)
+  {
+    const Triangle& tri = cube.Triangles[t];
+    const Vec3 n = (cube.Points[tri[1]] - cube.Points[tri[0]]).cross(cube.Points[tri[2]] - cube.Points[tri[0]]);
+    EXPECT_NEAR(n.normalized().z(), -1.0, 1e-12);
+  }
+}
+
+TEST(FillSmallHoles, LeavesTheRimsOfATubeOpen)
+{
+  // An open cylinder: its rims are loops around a handle-like tube, the surface's normals
+  // across them. Only a diameter bound below the rims' own lets them be capped.
+  TriangleMesh tube = test::Cylinder(16, 4);
+  tube.Triangles.resize(2 * 16 * 4); // the side only, without the two caps
+  ASSERT_EQ(AnalyzeTopology(tube.Triangles).BoundaryEdges, 32u);
+  std::vector<Triangle> triangles = tube.Triangles;
+  EXPECT_EQ(FillSmallHoles(tube.Points, triangles, 64, 1.0, 10.0, 0.7), 0u);
+  EXPECT_EQ(triangles.size(), tube.Triangles.size());
+  EXPECT_EQ(FillSmallHoles(tube.Points, triangles, 64, 10.0, 10.0, 0.7), 2u);
+  EXPECT_TRUE(AnalyzeTopology(triangles).IsClosedManifold());
+  // Too many edges for the bound: left open.
+  triangles = tube.Triangles;
+  EXPECT_EQ(FillSmallHoles(tube.Points, triangles, 8, 10.0, 10.0, 0.7), 0u);
+}
+} // namespace faithful

@@ -46,6 +46,53 @@ int Direction(const Triangle& t, std::uint32_t a, std::uint32_t b)
   }
   return 0;
 }
+/// The fans of a vertex: its triangles joined where they share an edge at the vertex (a
+/// link vertex). A vertex is manifold when they form one fan. Buffers on the stack: a map
+/// and vectors per vertex cost more than the rest of AnalyzeTopology.
+struct FanLabels
+{
+  boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 32> ByNeighbour;
+  boost::container::small_vector<std::uint32_t, 16> Parent;
+
+  /// Number of fans at v; Fan(i) is then the fan of v's i-th triangle (in `fans`).
+  std::size_t Label(const std::vector<Triangle>& triangles, const VertexFans& fans, std::uint32_t v)
+  {
+    const std::uint32_t begin = fans.Start[v], size = fans.Start[v + 1] - begin;
+    this->Parent.resize(size);
+    std::iota(this->Parent.begin(), this->Parent.end(), 0u);
+    if (size < 2)
+    {
+      return size;
+    }
+    // (link vertex, fan position); triangles of the fan that share a link vertex are joined.
+    this->ByNeighbour.clear();
+    for (std::uint32_t i = 0; i < size; ++i)
+    {
+      for (std::uint32_t w : triangles[fans.Triangles[begin + i]])
+      {
+        if (w != v)
+        {
+          this->ByNeighbour.emplace_back(w, i);
+        }
+      }
+    }
+    std::sort(this->ByNeighbour.begin(), this->ByNeighbour.end());
+    for (std::size_t k = 1; k < this->ByNeighbour.size(); ++k)
+    {
+      if (this->ByNeighbour[k].first == this->ByNeighbour[k - 1].first)
+      {
+        this->Parent[this->Fan(this->ByNeighbour[k].second)] = this->Fan(this->ByNeighbour[k - 1].second);
+      }
+    }
+    std::size_t components = 0;
+    for (std::uint32_t i = 0; i < size; ++i)
+    {
+      components += this->Fan(i) == i ? 1 : 0;
+    }
+    return components;
+  }
+  std::uint32_t Fan(std::uint32_t i) { return FindRoot(this->Parent, i); }
+};
 } // namespace
 
 MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
@@ -104,44 +151,10 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles)
   // Fans as one array (vertex -> its triangles), links on the stack: a map and vectors per
   // vertex cost more than the rest of this function.
   const VertexFans fans(triangles, used.size(), [](std::uint32_t, int) { return true; });
-  boost::container::small_vector<std::pair<std::uint32_t, std::uint32_t>, 32> byNeighbour;
-  boost::container::small_vector<std::uint32_t, 16> parent;
+  FanLabels labels;
   for (std::uint32_t v = 0; v < used.size(); ++v)
   {
-    const std::uint32_t begin = fans.Start[v], size = fans.Start[v + 1] - begin;
-    if (size < 2)
-    {
-      continue;
-    }
-    // (link vertex, fan position); triangles of the fan that share a link vertex are joined.
-    byNeighbour.clear();
-    for (std::uint32_t i = 0; i < size; ++i)
-    {
-      for (std::uint32_t w : triangles[fans.Triangles[begin + i]])
-      {
-        if (w != v)
-        {
-          byNeighbour.emplace_back(w, i);
-        }
-      }
-    }
-    std::sort(byNeighbour.begin(), byNeighbour.end());
-    parent.resize(size);
-    std::iota(parent.begin(), parent.end(), 0u);
-    auto find = [&](std::uint32_t x) { return FindRoot(parent, x); };
-    for (std::size_t k = 1; k < byNeighbour.size(); ++k)
-    {
-      if (byNeighbour[k].first == byNeighbour[k - 1].first)
-      {
-        parent[find(byNeighbour[k].second)] = find(byNeighbour[k - 1].second);
-      }
-    }
-    std::size_t components = 0;
-    for (std::uint32_t i = 0; i < size; ++i)
-    {
-      components += find(i) == i ? 1 : 0;
-    }
-    topology.NonManifoldVertices += components > 1 ? 1 : 0;
+    topology.NonManifoldVertices += labels.Label(triangles, fans, v) > 1 ? 1 : 0;
   }
   if (!topology.Orientable)
   {
@@ -424,5 +437,331 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
   {
   }
   return count;
+}
+} // namespace faithful
+
+namespace faithful
+{
+std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
+  std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent)
+{
+  const std::size_t originalPoints = points.size();
+  const std::size_t before = triangles.size();
+  auto unitNormal = [&](const Triangle& t) {
+    const Vec3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    const double length = n.norm();
+    return length > 0.0 ? Vec3(n / length) : Vec3(Vec3::Zero());
+  };
+  auto compact = [&](const std::vector<char>& remove) {
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+    {
+      if (!remove[t])
+      {
+        triangles[kept++] = triangles[t];
+      }
+    }
+    triangles.resize(kept);
+  };
+  std::vector<char> remove;
+  // Each round removes at least one triangle, so the bound is never what stops it.
+  for (std::size_t round = 0; round <= before; ++round)
+  {
+    remove.assign(triangles.size(), 0);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
+      const Triangle& tri = triangles[t];
+      remove[t] = tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2];
+    }
+    const EdgeIndex edges(triangles);
+    edges.ForEachEdge([&](EdgeKey key, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
+      const auto count = last - first;
+      const auto [a, b] = EdgeIndex::Ends(key);
+      if (count < 2 ||
+        (count == 2 &&
+          Direction(triangles[first->second], a, b) != Direction(triangles[(first + 1)->second], a, b)))
+      {
+        return;
+      }
+      // Three or more triangles, or two that traverse the edge the same way: keep the pair
+      // that traverses it both ways and bends least there; failing one, the largest.
+      EdgeIndex::Iterator keepA = last, keepB = last;
+      double bestBend = -2.0;
+      double bestArea = -1.0;
+      for (auto i = first; i != last; ++i)
+      {
+        const Triangle& ti = triangles[i->second];
+        const double area = (points[ti[1]] - points[ti[0]]).cross(points[ti[2]] - points[ti[0]]).norm();
+        if (keepB == last && area > bestArea)
+        {
+          bestArea = area;
+          keepA = i;
+        }
+        for (auto j = i + 1; j != last; ++j)
+        {
+          const Triangle& tj = triangles[j->second];
+          if (Direction(ti, a, b) == Direction(tj, a, b))
+          {
+            continue;
+          }
+          const double bend = unitNormal(ti).dot(unitNormal(tj));
+          if (bend > bestBend)
+          {
+            bestBend = bend;
+            keepA = i;
+            keepB = j;
+          }
+        }
+      }
+      for (auto it = first; it != last; ++it)
+      {
+        remove[it->second] |= (it != keepA && it != keepB) ? 1 : 0;
+      }
+    });
+    std::uint32_t vertices = 0;
+    for (const Triangle& tri : triangles)
+    {
+      vertices = std::max(vertices, std::max({ tri[0], tri[1], tri[2] }) + 1);
+    }
+    const VertexFans fans(triangles, vertices, [](std::uint32_t, int) { return true; });
+    FanLabels labels;
+    std::vector<std::uint32_t> fanSize, copyFor;
+    bool split = false;
+    for (std::uint32_t v = 0; v < vertices; ++v)
+    {
+      if (labels.Label(triangles, fans, v) < 2)
+      {
+        continue;
+      }
+      // The largest fan (the first of equal ones) keeps v; every other fan gets a copy of
+      // v of its own, so that no triangle is lost at a pinched vertex.
+      const std::uint32_t begin = fans.Start[v], size = fans.Start[v + 1] - begin;
+      fanSize.assign(size, 0);
+      for (std::uint32_t i = 0; i < size; ++i)
+      {
+        ++fanSize[labels.Fan(i)];
+      }
+      const auto largest = static_cast<std::uint32_t>(std::max_element(fanSize.begin(), fanSize.end()) - fanSize.begin());
+      copyFor.assign(size, ~std::uint32_t(0));
+      for (std::uint32_t i = 0; i < size; ++i)
+      {
+        const std::uint32_t fan = labels.Fan(i);
+        if (fan == largest)
+        {
+          continue;
+        }
+        if (copyFor[fan] == ~std::uint32_t(0))
+        {
+          copyFor[fan] = static_cast<std::uint32_t>(points.size());
+          const Vec3 position = points[v];
+          points.push_back(position);
+          copyOf.push_back(v < originalPoints ? v : copyOf[v - originalPoints]);
+        }
+        for (std::uint32_t& w : triangles[fans.Triangles[begin + i]])
+        {
+          w = w == v ? copyFor[fan] : w;
+        }
+        split = true;
+      }
+    }
+    if (std::find(remove.begin(), remove.end(), 1) == remove.end())
+    {
+      if (!split)
+      {
+        break;
+      }
+      continue;
+    }
+    compact(remove);
+  }
+  // Pieces the removals cut off: open components of fewer than smallestOpenComponent
+  // triangles (a closed one is kept, however small).
+  if (smallestOpenComponent > 1 && !triangles.empty())
+  {
+    const EdgeIndex edges(triangles);
+    UnionFind sets(triangles.size());
+    std::vector<char> open(triangles.size(), 0);
+    edges.ForEachEdge([&](EdgeKey, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
+      if (last - first == 1)
+      {
+        open[first->second] = 1;
+      }
+      for (auto it = first + 1; it < last; ++it)
+      {
+        sets.Join(first->second, it->second);
+      }
+    });
+    std::vector<std::uint32_t> size(triangles.size(), 0);
+    std::vector<char> componentOpen(triangles.size(), 0);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
+      const std::uint32_t root = sets.Find(t);
+      ++size[root];
+      componentOpen[root] |= open[t];
+    }
+    remove.assign(triangles.size(), 0);
+    for (std::uint32_t t = 0; t < triangles.size(); ++t)
+    {
+      const std::uint32_t root = sets.Find(t);
+      remove[t] = componentOpen[root] && size[root] < smallestOpenComponent;
+    }
+    compact(remove);
+  }
+  return before - triangles.size();
+}
+
+std::size_t FillSmallHoles(const PointList<3>& points, std::vector<Triangle>& triangles, std::size_t maxEdges,
+  double anyDiameter, double maxDiameter, double minAlignment)
+{
+  // Area-weighted vertex normals of the mesh as it is.
+  PointList<3> vertexNormals(points.size(), Vec3::Zero());
+  for (const Triangle& t : triangles)
+  {
+    const Vec3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    for (const std::uint32_t v : t)
+    {
+      vertexNormals[v] += n;
+    }
+  }
+  // Boundary edges as the mesh traverses them: a -> b with no triangle traversing b -> a.
+  // In a 2-manifold each boundary vertex starts exactly one.
+  const EdgeIndex edges(triangles);
+  std::unordered_map<std::uint32_t, std::uint32_t> next;
+  edges.ForEachEdge([&](EdgeKey key, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
+    if (last - first != 1)
+    {
+      return;
+    }
+    const auto [a, b] = EdgeIndex::Ends(key);
+    const bool forward = Direction(triangles[first->second], a, b) > 0;
+    next[forward ? a : b] = forward ? b : a;
+  });
+  std::size_t closed = 0;
+  std::vector<std::uint32_t> loop;
+  std::vector<double> cost;
+  std::vector<std::uint32_t> split;
+  std::unordered_map<std::uint32_t, char> visited;
+  for (const auto& start : next)
+  {
+    if (visited.count(start.first))
+    {
+      continue;
+    }
+    loop.clear();
+    std::uint32_t v = start.first;
+    bool simple = true;
+    while (!visited.count(v))
+    {
+      visited[v] = 1;
+      loop.push_back(v);
+      const auto it = next.find(v);
+      if (it == next.end())
+      {
+        simple = false;
+        break;
+      }
+      v = it->second;
+    }
+    const std::size_t k = loop.size();
+    if (!simple || v != loop.front() || k < 3 || k > maxEdges)
+    {
+      continue;
+    }
+    double diameter = 0.0;
+    for (const std::uint32_t a : loop)
+    {
+      for (const std::uint32_t b : loop)
+      {
+        diameter = std::max(diameter, (points[a] - points[b]).norm());
+      }
+    }
+    if (diameter > maxDiameter)
+    {
+      continue;
+    }
+    // A hole in a surface has the surface's normals along the loop's own (its vector
+    // area); a loop around a handle has them across it.
+    Vec3 loopNormal = Vec3::Zero();
+    for (std::size_t i = 0; i < k; ++i)
+    {
+      loopNormal += points[loop[i]].cross(points[loop[(i + 1) % k]]);
+    }
+    double alignment = 0.0;
+    if (loopNormal.norm() > 0.0)
+    {
+      loopNormal.normalize();
+      for (const std::uint32_t a : loop)
+      {
+        const double length = vertexNormals[a].norm();
+        alignment += length > 0.0 ? std::abs(vertexNormals[a].dot(loopNormal)) / length : 0.0;
+      }
+      alignment /= static_cast<double>(k);
+    }
+    if (diameter > anyDiameter && alignment < minAlignment)
+    {
+      continue;
+    }
+    // Least-area triangulation of the polygon loop[0..k-1]: cost(i, j) for the sub-polygon
+    // i..j closed by the chord (i, j), split[i][j] its apex. A chord the mesh already has
+    // would make that edge non-manifold: it is never used.
+    const double infinity = std::numeric_limits<double>::infinity();
+    cost.assign(k * k, 0.0);
+    split.assign(k * k, 0);
+    auto area = [&](std::size_t i, std::size_t m, std::size_t j) {
+      return 0.5 * (points[loop[m]] - points[loop[i]]).cross(points[loop[j]] - points[loop[i]]).norm();
+    };
+    auto usable = [&](std::size_t i, std::size_t j) {
+      if (j == i + 1 || (i == 0 && j == k - 1))
+      {
+        return true; // a side of the loop
+      }
+      const auto [first, last] = edges.Incident(loop[i], loop[j]);
+      return first == last;
+    };
+    for (std::size_t length = 2; length < k; ++length)
+    {
+      for (std::size_t i = 0; i + length < k; ++i)
+      {
+        const std::size_t j = i + length;
+        double best = infinity;
+        std::uint32_t apex = 0;
+        if (usable(i, j))
+        {
+          for (std::size_t m = i + 1; m < j; ++m)
+          {
+            const double c = cost[i * k + m] + cost[m * k + j] + area(i, m, j);
+            if (c < best)
+            {
+              best = c;
+              apex = static_cast<std::uint32_t>(m);
+            }
+          }
+        }
+        cost[i * k + j] = best;
+        split[i * k + j] = apex;
+      }
+    }
+    if (!(cost[k - 1] < infinity))
+    {
+      continue;
+    }
+    // The mesh traverses loop[i] -> loop[i + 1]; the fill the other way: (m, i, j).
+    std::vector<std::pair<std::size_t, std::size_t>> stack{ { 0, k - 1 } };
+    while (!stack.empty())
+    {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j < i + 2)
+      {
+        continue;
+      }
+      const std::size_t m = split[i * k + j];
+      triangles.push_back({ loop[m], loop[i], loop[j] });
+      stack.emplace_back(i, m);
+      stack.emplace_back(m, j);
+    }
+    ++closed;
+  }
+  return closed;
 }
 } // namespace faithful

@@ -172,6 +172,27 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles);
 /// orientable (it is then left partly flipped).
 bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component);
 
+/// Makes an oriented 2-manifold, possibly with boundary: at an edge of three or more
+/// triangles, or of two that traverse it the same way, all triangles but the pair that
+/// traverses it both ways and bends least there are removed (failing one, all but the
+/// largest); a vertex whose triangles form several fans is split, each fan but the
+/// largest getting a copy of it (appended to points; copyOf receives, for each appended
+/// point, the index of the original one); degenerate triangles are removed; again until
+/// nothing changes. Then the open components of fewer than smallestOpenComponent
+/// triangles that this cut off are removed. Returns the number of triangles removed.
+std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
+  std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent);
+
+/// Closes each boundary loop of an oriented 2-manifold that has at most maxEdges edges and
+/// whose vertices lie within anyDiameter of each other, or within maxDiameter where the
+/// mesh's normals at them are on average along the loop's own normal (mean |cos| >=
+/// minAlignment: a hole, where a loop around a handle or the rim of an open surface has
+/// them across), with the least-area triangulation that adds no edge the mesh already
+/// has (dynamic programming over the loop), oriented like the mesh. Returns the number of
+/// loops closed.
+std::size_t FillSmallHoles(const PointList<3>& points, std::vector<Triangle>& triangles, std::size_t maxEdges,
+  double anyDiameter, double maxDiameter, double minAlignment);
+
 /// Unit normal of each triangle (zero for a degenerate one).
 PointList<3> TriangleNormals(const TriangleMesh& mesh);
 

@@ -399,6 +399,43 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
     }
   }
 
+  if (parameters.RepairSurface && bestScore.first == 0 && !triangles.empty())
+  {
+    // Debris of the repair: open pieces of under 20 triangles (a closed piece of a surface
+    // whose feature size is the unit has far more).
+    constexpr std::size_t smallestPiece = 20;
+    std::vector<std::uint32_t> copyOf;
+    auto makeManifold = [&] {
+      const std::size_t before = points.size();
+      const std::size_t removed = MakeManifold(points, triangles, copyOf, smallestPiece);
+      for (std::size_t v = before; v < points.size(); ++v)
+      {
+        const std::uint32_t original = copyOf[v - before];
+        const Vec3 normal = normals[original];
+        normals.push_back(normal);
+        centerOf.push_back(centerOf[original]);
+      }
+      copyOf.clear();
+      return removed;
+    };
+    result.Cocone.RemovedNonManifold = makeManifold();
+    // A fill can meet another at a vertex or a chord (two holes sharing vertices): the
+    // repair then opens a smaller hole, closed in the next round.
+    for (int round = 0; round < 4; ++round)
+    {
+      const std::size_t filled = FillSmallHoles(points, triangles, parameters.MaxHoleEdges,
+        parameters.SafeHoleDiameter * unit, parameters.MaxHoleDiameter * unit, parameters.MinHoleAlignment);
+      result.Cocone.HolesFilled += filled;
+      const std::size_t removed = makeManifold();
+      result.Cocone.RemovedNonManifold += removed;
+      if (filled == 0 || removed == 0)
+      {
+        break;
+      }
+    }
+    result.Cocone.OrientationConflicts = 0; // none is left: such edges were removed
+  }
+
   // Keep the vertices the triangles use; orient each estimated normal like the mesh.
   std::vector<std::uint32_t> remap(points.size(), ~std::uint32_t(0));
   for (const Triangle& t : triangles)
@@ -494,12 +531,16 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   // 1.4 units). Otherwise the first result stays, at the cost of one more run.
   // Progress: 70% of what is left to the first run, 30% to the retry.
   const double split = begin + 0.7 * (1.0 - begin);
+  // The repair of an open surface comes last, for the unit finally used: a unit that is
+  // too coarse must leave its holes open for the retry to see them.
+  SurfaceReconstructionParameters unrepaired = parameters;
+  unrepaired.RepairSurface = false;
   SurfaceReconstructionResult result =
-    ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, unit, progress, begin, estimated ? split : 1.0);
+    ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, unrepaired, unit, progress, begin, estimated ? split : 1.0);
   result.FeatureSizeEstimated = estimated;
   if (estimated && !IsClosed(result))
   {
-    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, 0.5 * unit, progress, split, 1.0);
+    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, unrepaired, 0.5 * unit, progress, split, 1.0);
     if (IsClosed(retry) && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
     {
       retry.FeatureSizeEstimated = true;
@@ -507,6 +548,17 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
           " left holes; reconstructed closed at " + std::to_string(retry.FeatureSize));
       result = std::move(retry);
     }
+  }
+  if (parameters.RepairSurface && !IsClosed(result) && !result.Surface.Triangles.empty())
+  {
+    // No unit gave a closed manifold: the same run again, its extraction repaired (the
+    // cost of one more run, on open results only).
+    const bool wasEstimated = result.FeatureSizeEstimated;
+    result = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, result.FeatureSize, progress, 1.0, 1.0);
+    result.FeatureSizeEstimated = wasEstimated;
+    result.Warnings.push_back("the extraction was repaired: " + std::to_string(result.Cocone.RemovedNonManifold) +
+      " triangles removed at non-manifold edges, " + std::to_string(result.Cocone.HolesFilled) +
+      " holes closed (RepairSurface)");
   }
   if (fit && !result.Surface.Triangles.empty())
   {
