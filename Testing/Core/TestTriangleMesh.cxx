@@ -164,9 +164,10 @@ namespace faithful
 {
 TEST(MakeManifold, SplitsAPinchedVertexAndKeepsEveryTriangle)
 {
-  TriangleMesh first = test::UnitCube();
-  PointList<3> points = first.Points;
-  std::vector<Triangle> triangles = first.Triangles;
+  const TriangleMesh first = test::UnitCube();
+  TriangleMesh mesh = first;
+  PointList<3>& points = mesh.Points;
+  std::vector<Triangle>& triangles = mesh.Triangles;
   // A second cube whose vertex 7 is the first cube's vertex 0.
   for (std::uint32_t i = 0; i < 7; ++i)
   {
@@ -181,7 +182,7 @@ TEST(MakeManifold, SplitsAPinchedVertexAndKeepsEveryTriangle)
     triangles.push_back(t);
   }
   std::vector<std::uint32_t> copyOf;
-  EXPECT_EQ(MakeManifold(points, triangles, copyOf, 20), 0u);
+  EXPECT_EQ(MakeManifold(mesh, copyOf, 20), 0u);
   ASSERT_EQ(points.size(), 16u);
   ASSERT_EQ(copyOf.size(), 1u);
   EXPECT_EQ(copyOf[0], 0u);
@@ -197,13 +198,13 @@ TEST(MakeManifold, KeepsOnePairAtAnEdgeOfThree)
 {
   // Of the three triangles at the cube's edge y = z = 0 one goes (the pair kept traverses
   // the edge both ways and bends least); what is left is an oriented manifold with
-  // boundary, and no piece of fewer than 20 triangles is cut off but the whole mesh.
+  // boundary, in one piece (debris removal off: smallest piece 1).
   const TriangleMesh fin = test::CubeWithFin();
-  PointList<3> points = fin.Points;
-  std::vector<Triangle> triangles = fin.Triangles;
+  TriangleMesh mesh = fin;
+  const std::vector<Triangle>& triangles = mesh.Triangles;
   ASSERT_EQ(AnalyzeTopology(triangles).NonManifoldEdges, 1u);
   std::vector<std::uint32_t> copyOf;
-  const std::size_t removed = MakeManifold(points, triangles, copyOf, 1);
+  const std::size_t removed = MakeManifold(mesh, copyOf, 1);
   EXPECT_EQ(removed, 1u);
   EXPECT_EQ(triangles.size(), fin.Triangles.size() - 1);
   const MeshTopology topology = AnalyzeTopology(triangles);
@@ -218,7 +219,7 @@ TEST(FillSmallHoles, ClosesAMissingFaceOrientedLikeTheMesh)
   TriangleMesh cube = test::UnitCube();
   cube.Triangles.erase(cube.Triangles.begin(), cube.Triangles.begin() + 2); // the face z = 0
   ASSERT_EQ(AnalyzeTopology(cube.Triangles).BoundaryEdges, 4u);
-  EXPECT_EQ(FillSmallHoles(cube.Points, cube.Triangles, 8, 2.0, 2.0, 0.7), 1u);
+  EXPECT_EQ(FillSmallHoles(cube, 8, 2.0, 2.0, 0.7), 1u);
   const MeshTopology topology = AnalyzeTopology(cube.Triangles);
   EXPECT_TRUE(topology.IsClosedManifold());
   EXPECT_TRUE(topology.Orientable);
@@ -240,13 +241,13 @@ TEST(FillSmallHoles, LeavesTheRimsOfATubeOpen)
   TriangleMesh tube = test::Cylinder(16, 4);
   tube.Triangles.resize(2 * 16 * 4); // the side only, without the two caps
   ASSERT_EQ(AnalyzeTopology(tube.Triangles).BoundaryEdges, 32u);
-  std::vector<Triangle> triangles = tube.Triangles;
-  EXPECT_EQ(FillSmallHoles(tube.Points, triangles, 64, 1.0, 10.0, 0.7), 0u);
-  EXPECT_EQ(triangles.size(), tube.Triangles.size());
-  EXPECT_EQ(FillSmallHoles(tube.Points, triangles, 64, 10.0, 10.0, 0.7), 2u);
-  EXPECT_TRUE(AnalyzeTopology(triangles).IsClosedManifold());
+  TriangleMesh filled = tube;
+  EXPECT_EQ(FillSmallHoles(filled, 64, 1.0, 10.0, 0.7), 0u);
+  EXPECT_EQ(filled.Triangles.size(), tube.Triangles.size());
+  EXPECT_EQ(FillSmallHoles(filled, 64, 10.0, 10.0, 0.7), 2u);
+  EXPECT_TRUE(AnalyzeTopology(filled.Triangles).IsClosedManifold());
   // Too many edges for the bound: left open.
-  triangles = tube.Triangles;
-  EXPECT_EQ(FillSmallHoles(tube.Points, triangles, 8, 10.0, 10.0, 0.7), 0u);
+  filled = tube;
+  EXPECT_EQ(FillSmallHoles(filled, 8, 10.0, 10.0, 0.7), 0u);
 }
 } // namespace faithful

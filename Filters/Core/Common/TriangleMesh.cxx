@@ -46,6 +46,12 @@ int Direction(const Triangle& t, std::uint32_t a, std::uint32_t b)
   }
   return 0;
 }
+/// Twice the area of triangle t times its unit normal (the orientation's cross product).
+Vec3 AreaVector(const PointList<3>& points, const Triangle& t)
+{
+  return (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+}
+
 /// The fans of a vertex: its triangles joined where they share an edge at the vertex (a
 /// link vertex). A vertex is manifold when they form one fan. Buffers on the stack: a map
 /// and vectors per vertex cost more than the rest of AnalyzeTopology.
@@ -292,8 +298,7 @@ PointList<3> TriangleNormals(const TriangleMesh& mesh)
   PointList<3> normals(mesh.Triangles.size(), Vec3::Zero());
   for (std::size_t t = 0; t < mesh.Triangles.size(); ++t)
   {
-    const Triangle& tri = mesh.Triangles[t];
-    const Vec3 n = (mesh.Points[tri[1]] - mesh.Points[tri[0]]).cross(mesh.Points[tri[2]] - mesh.Points[tri[0]]);
+    const Vec3 n = AreaVector(mesh.Points, mesh.Triangles[t]);
     const double norm = n.norm();
     if (norm > 0.0)
     {
@@ -309,7 +314,7 @@ PointList<3> VertexNormals(const TriangleMesh& mesh)
   for (const Triangle& tri : mesh.Triangles)
   {
     // The unnormalised cross product weighs each triangle by twice its area.
-    const Vec3 n = (mesh.Points[tri[1]] - mesh.Points[tri[0]]).cross(mesh.Points[tri[2]] - mesh.Points[tri[0]]);
+    const Vec3 n = AreaVector(mesh.Points, tri);
     for (std::uint32_t v : tri)
     {
       normals[v] += n;
@@ -442,13 +447,14 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
 
 namespace faithful
 {
-std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
-  std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent)
+std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent)
 {
+  PointList<3>& points = mesh.Points;
+  std::vector<Triangle>& triangles = mesh.Triangles;
   const std::size_t originalPoints = points.size();
   const std::size_t before = triangles.size();
   auto unitNormal = [&](const Triangle& t) {
-    const Vec3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
+    const Vec3 n = AreaVector(points, t);
     const double length = n.norm();
     return length > 0.0 ? Vec3(n / length) : Vec3(Vec3::Zero());
   };
@@ -464,8 +470,9 @@ std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
     triangles.resize(kept);
   };
   std::vector<char> remove;
-  // Each round removes at least one triangle, so the bound is never what stops it.
-  for (std::size_t round = 0; round <= before; ++round)
+  // Each round removes a triangle or splits a vertex; the second round finds no fan left
+  // to split, so the bound is never what stops it.
+  for (std::size_t round = 0; round <= 2 * before + 2; ++round)
   {
     remove.assign(triangles.size(), 0);
     for (std::uint32_t t = 0; t < triangles.size(); ++t)
@@ -491,7 +498,7 @@ std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
       for (auto i = first; i != last; ++i)
       {
         const Triangle& ti = triangles[i->second];
-        const double area = (points[ti[1]] - points[ti[0]]).cross(points[ti[2]] - points[ti[0]]).norm();
+        const double area = AreaVector(points, ti).norm();
         if (keepB == last && area > bestArea)
         {
           bestArea = area;
@@ -518,11 +525,7 @@ std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
         remove[it->second] |= (it != keepA && it != keepB) ? 1 : 0;
       }
     });
-    std::uint32_t vertices = 0;
-    for (const Triangle& tri : triangles)
-    {
-      vertices = std::max(vertices, std::max({ tri[0], tri[1], tri[2] }) + 1);
-    }
+    const auto vertices = static_cast<std::uint32_t>(points.size());
     const VertexFans fans(triangles, vertices, [](std::uint32_t, int) { return true; });
     FanLabels labels;
     std::vector<std::uint32_t> fanSize, copyFor;
@@ -610,19 +613,12 @@ std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
   return before - triangles.size();
 }
 
-std::size_t FillSmallHoles(const PointList<3>& points, std::vector<Triangle>& triangles, std::size_t maxEdges,
-  double anyDiameter, double maxDiameter, double minAlignment)
+std::size_t FillSmallHoles(
+  TriangleMesh& mesh, std::size_t maxEdges, double anyDiameter, double maxDiameter, double minAlignment)
 {
-  // Area-weighted vertex normals of the mesh as it is.
-  PointList<3> vertexNormals(points.size(), Vec3::Zero());
-  for (const Triangle& t : triangles)
-  {
-    const Vec3 n = (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]);
-    for (const std::uint32_t v : t)
-    {
-      vertexNormals[v] += n;
-    }
-  }
+  const PointList<3>& points = mesh.Points;
+  std::vector<Triangle>& triangles = mesh.Triangles;
+  const PointList<3> vertexNormals = VertexNormals(mesh); // of the mesh before any fill
   // Boundary edges as the mesh traverses them: a -> b with no triangle traversing b -> a.
   // In a 2-manifold each boundary vertex starts exactly one.
   const EdgeIndex edges(triangles);
@@ -692,8 +688,7 @@ std::size_t FillSmallHoles(const PointList<3>& points, std::vector<Triangle>& tr
       loopNormal.normalize();
       for (const std::uint32_t a : loop)
       {
-        const double length = vertexNormals[a].norm();
-        alignment += length > 0.0 ? std::abs(vertexNormals[a].dot(loopNormal)) / length : 0.0;
+        alignment += std::abs(vertexNormals[a].dot(loopNormal));
       }
       alignment /= static_cast<double>(k);
     }
@@ -708,7 +703,7 @@ std::size_t FillSmallHoles(const PointList<3>& points, std::vector<Triangle>& tr
     cost.assign(k * k, 0.0);
     split.assign(k * k, 0);
     auto area = [&](std::size_t i, std::size_t m, std::size_t j) {
-      return 0.5 * (points[loop[m]] - points[loop[i]]).cross(points[loop[j]] - points[loop[i]]).norm();
+      return 0.5 * AreaVector(points, { loop[i], loop[m], loop[j] }).norm();
     };
     auto usable = [&](std::size_t i, std::size_t j) {
       if (j == i + 1 || (i == 0 && j == k - 1))

@@ -180,8 +180,7 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
 /// point, the index of the original one); degenerate triangles are removed; again until
 /// nothing changes. Then the open components of fewer than smallestOpenComponent
 /// triangles that this cut off are removed. Returns the number of triangles removed.
-std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
-  std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent);
+std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent);
 
 /// Closes each boundary loop of an oriented 2-manifold that has at most maxEdges edges and
 /// whose vertices lie within anyDiameter of each other, or within maxDiameter where the
@@ -190,8 +189,8 @@ std::size_t MakeManifold(PointList<3>& points, std::vector<Triangle>& triangles,
 /// them across), with the least-area triangulation that adds no edge the mesh already
 /// has (dynamic programming over the loop), oriented like the mesh. Returns the number of
 /// loops closed.
-std::size_t FillSmallHoles(const PointList<3>& points, std::vector<Triangle>& triangles, std::size_t maxEdges,
-  double anyDiameter, double maxDiameter, double minAlignment);
+std::size_t FillSmallHoles(
+  TriangleMesh& mesh, std::size_t maxEdges, double anyDiameter, double maxDiameter, double minAlignment);
 
 /// Unit normal of each triangle (zero for a degenerate one).
 PointList<3> TriangleNormals(const TriangleMesh& mesh);

@@ -312,6 +312,87 @@ SampleFitParameters FitParameters(const SurfaceReconstructionParameters& paramet
 /// Point estimation, pruning, Cocone and manifold extraction at one length unit (the
 /// centres fitted to the samples first when Fit.FitCentres, with sampleTree); progress
 /// runs from begin to end.
+std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result)
+{
+  return "the output is not a closed 2-manifold (" + std::to_string(result.Topology.BoundaryEdges) +
+    " boundary edges, " + std::to_string(result.Topology.NonManifoldEdges) + " non-manifold edges, " +
+    std::to_string(result.Topology.NonManifoldVertices) + " non-manifold vertices, " +
+    std::to_string(result.Cocone.OrientationConflicts) + " orientation conflicts; " +
+    std::to_string(result.NotConverged) + " of " + std::to_string(result.Centers.size()) +
+    " coarse neighbourhoods did not meet the Rho rule): the sample may be too sparse or "
+    "too noisy for the feature size";
+}
+
+/// SurfaceReconstructionParameters::RepairSurface on the extracted surface (before the
+/// fit): made a 2-manifold, its small holes closed, the vertices no triangle uses dropped;
+/// the not-closed warning says what is left.
+void RepairOpenSurface(SurfaceReconstructionResult& result, const SurfaceReconstructionParameters& parameters)
+{
+  // Debris of the repair: open pieces of under 20 triangles (a closed piece of a surface
+  // whose feature size is the unit has far more).
+  constexpr std::size_t smallestPiece = 20;
+  const std::string openBefore = OpenSurfaceWarning(result); // replaced below
+  const double unit = result.FeatureSize;
+  TriangleMesh& surface = result.Surface;
+  std::vector<std::uint32_t> copyOf;
+  auto makeManifold = [&] {
+    const std::size_t before = surface.Points.size();
+    const std::size_t removed = MakeManifold(surface, copyOf, smallestPiece);
+    for (std::size_t v = before; v < surface.Points.size(); ++v)
+    {
+      const std::uint32_t center = result.SurfaceCenter[copyOf[v - before]];
+      result.SurfaceCenter.push_back(center);
+    }
+    copyOf.clear();
+    return removed;
+  };
+  result.Cocone.RemovedNonManifold = makeManifold();
+  // A fill can meet another at a vertex or a chord (two holes sharing vertices): the
+  // repair then opens a smaller hole, closed in the next round.
+  for (int round = 0; round < 4; ++round)
+  {
+    const std::size_t filled = FillSmallHoles(surface, parameters.MaxHoleEdges, parameters.SafeHoleDiameter * unit,
+      parameters.MaxHoleDiameter * unit, parameters.MinHoleAlignment);
+    result.Cocone.HolesFilled += filled;
+    const std::size_t removed = makeManifold();
+    result.Cocone.RemovedNonManifold += removed;
+    if (filled == 0 || removed == 0)
+    {
+      break;
+    }
+  }
+  result.Cocone.OrientationConflicts = 0; // none is left: such edges were removed
+  std::vector<std::uint32_t> remap(surface.Points.size(), ~std::uint32_t(0));
+  PointList<3> points;
+  std::vector<std::uint32_t> centers;
+  for (Triangle& t : surface.Triangles)
+  {
+    for (std::uint32_t& v : t)
+    {
+      if (remap[v] == ~std::uint32_t(0))
+      {
+        remap[v] = static_cast<std::uint32_t>(points.size());
+        points.push_back(surface.Points[v]);
+        centers.push_back(result.SurfaceCenter[v]);
+      }
+      v = remap[v];
+    }
+  }
+  surface.Points = std::move(points);
+  result.SurfaceCenter = std::move(centers);
+  result.SurfaceNormals = VertexNormals(surface);
+  result.Topology = AnalyzeTopology(surface.Triangles);
+  result.Warnings.erase(
+    std::remove(result.Warnings.begin(), result.Warnings.end(), openBefore), result.Warnings.end());
+  result.Warnings.push_back("the extraction was repaired: " + std::to_string(result.Cocone.RemovedNonManifold) +
+    " triangles removed at non-manifold edges, " + std::to_string(result.Cocone.HolesFilled) +
+    " holes closed (RepairSurface)");
+  if (!result.Topology.IsClosedManifold())
+  {
+    result.Warnings.push_back(OpenSurfaceWarning(result));
+  }
+}
+
 SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const KdTree<3>* sampleTree,
   const SurfaceReconstructionParameters& parameters, double unit, const ProgressCallback& outer,
   double begin, double end)
@@ -399,43 +480,6 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
     }
   }
 
-  if (parameters.RepairSurface && bestScore.first == 0 && !triangles.empty())
-  {
-    // Debris of the repair: open pieces of under 20 triangles (a closed piece of a surface
-    // whose feature size is the unit has far more).
-    constexpr std::size_t smallestPiece = 20;
-    std::vector<std::uint32_t> copyOf;
-    auto makeManifold = [&] {
-      const std::size_t before = points.size();
-      const std::size_t removed = MakeManifold(points, triangles, copyOf, smallestPiece);
-      for (std::size_t v = before; v < points.size(); ++v)
-      {
-        const std::uint32_t original = copyOf[v - before];
-        const Vec3 normal = normals[original];
-        normals.push_back(normal);
-        centerOf.push_back(centerOf[original]);
-      }
-      copyOf.clear();
-      return removed;
-    };
-    result.Cocone.RemovedNonManifold = makeManifold();
-    // A fill can meet another at a vertex or a chord (two holes sharing vertices): the
-    // repair then opens a smaller hole, closed in the next round.
-    for (int round = 0; round < 4; ++round)
-    {
-      const std::size_t filled = FillSmallHoles(points, triangles, parameters.MaxHoleEdges,
-        parameters.SafeHoleDiameter * unit, parameters.MaxHoleDiameter * unit, parameters.MinHoleAlignment);
-      result.Cocone.HolesFilled += filled;
-      const std::size_t removed = makeManifold();
-      result.Cocone.RemovedNonManifold += removed;
-      if (filled == 0 || removed == 0)
-      {
-        break;
-      }
-    }
-    result.Cocone.OrientationConflicts = 0; // none is left: such edges were removed
-  }
-
   // Keep the vertices the triangles use; orient each estimated normal like the mesh.
   std::vector<std::uint32_t> remap(points.size(), ~std::uint32_t(0));
   for (const Triangle& t : triangles)
@@ -476,14 +520,7 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
   }
   else if (!result.Topology.IsClosedManifold() || result.Cocone.OrientationConflicts > 0)
   {
-    result.Warnings.push_back("the output is not a closed 2-manifold (" +
-      std::to_string(result.Topology.BoundaryEdges) + " boundary edges, " +
-      std::to_string(result.Topology.NonManifoldEdges) + " non-manifold edges, " +
-      std::to_string(result.Topology.NonManifoldVertices) + " non-manifold vertices, " +
-      std::to_string(result.Cocone.OrientationConflicts) + " orientation conflicts; " +
-      std::to_string(result.NotConverged) + " of " + std::to_string(result.Centers.size()) +
-      " coarse neighbourhoods did not meet the Rho rule): the sample may be too sparse or "
-      "too noisy for the feature size");
+    result.Warnings.push_back(OpenSurfaceWarning(result));
   }
   return result;
 }
@@ -531,16 +568,12 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   // 1.4 units). Otherwise the first result stays, at the cost of one more run.
   // Progress: 70% of what is left to the first run, 30% to the retry.
   const double split = begin + 0.7 * (1.0 - begin);
-  // The repair of an open surface comes last, for the unit finally used: a unit that is
-  // too coarse must leave its holes open for the retry to see them.
-  SurfaceReconstructionParameters unrepaired = parameters;
-  unrepaired.RepairSurface = false;
   SurfaceReconstructionResult result =
-    ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, unrepaired, unit, progress, begin, estimated ? split : 1.0);
+    ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, unit, progress, begin, estimated ? split : 1.0);
   result.FeatureSizeEstimated = estimated;
   if (estimated && !IsClosed(result))
   {
-    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, unrepaired, 0.5 * unit, progress, split, 1.0);
+    SurfaceReconstructionResult retry = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, 0.5 * unit, progress, split, 1.0);
     if (IsClosed(retry) && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
     {
       retry.FeatureSizeEstimated = true;
@@ -549,16 +582,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       result = std::move(retry);
     }
   }
+  // The repair comes last, on the result of the unit finally used: a unit that is too
+  // coarse must leave its holes open for the retry to see them.
   if (parameters.RepairSurface && !IsClosed(result) && !result.Surface.Triangles.empty())
   {
-    // No unit gave a closed manifold: the same run again, its extraction repaired (the
-    // cost of one more run, on open results only).
-    const bool wasEstimated = result.FeatureSizeEstimated;
-    result = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, result.FeatureSize, progress, 1.0, 1.0);
-    result.FeatureSizeEstimated = wasEstimated;
-    result.Warnings.push_back("the extraction was repaired: " + std::to_string(result.Cocone.RemovedNonManifold) +
-      " triangles removed at non-manifold edges, " + std::to_string(result.Cocone.HolesFilled) +
-      " holes closed (RepairSurface)");
+    RepairOpenSurface(result, parameters);
   }
   if (fit && !result.Surface.Triangles.empty())
   {

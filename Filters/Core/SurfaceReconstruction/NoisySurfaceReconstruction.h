@@ -50,17 +50,17 @@ struct SurfaceReconstructionParameters
   /// here from Estimation (TrimmingFraction = 0 means uniform noise) and the unit used.
   SampleFitParameters Fit;
   /// Beyond the thesis: where no extraction is a closed manifold at any unit tried (a
-  /// sample too sparse for the walk: the bunny at 1e4 samples), the best one is made an oriented 2-manifold with
-  /// boundary (RemoveNonManifoldTriangles) and its holes of at most MaxHoleEdges edges are
+  /// sample too sparse for the walk: the bunny at 1e4 samples), the result's extraction is
+  /// made an oriented 2-manifold with boundary before the fit (MakeManifold) and its holes of at most MaxHoleEdges edges are
   /// closed (FillSmallHoles) when their diameter is below SafeHoleDiameter, or below
   /// MaxHoleDiameter where the surface's normals around them are on average within
   /// acos(MinHoleAlignment) of the hole's own normal. Lengths in feature-size units: a
   /// loop around a handle spans at least the handle's thickness, two units (less where
   /// the unit is overestimated: hence one), and has the normals across it, as has the rim
   /// of an open sample: they stay open. Off by default: the bunny at 1e4 (0.1% noise)
-  /// comes out manifold with one component and two holes (chi 0) instead of 69
+  /// comes out manifold with one component and four holes (chi -2) instead of 69
   /// non-manifold edges, 9 such vertices and chi -17, but its Hausdorff distance grows
-  /// from 0.0163 to 0.0188 of the diagonal (the removed sheets covered the ears), and the
+  /// from 0.0163 to 0.0197 of the diagonal (the removed sheets covered the ears), and the
   /// eroded rim of an open sample (a hemisphere) is aligned enough to be capped.
   bool RepairSurface = false;
   std::size_t MaxHoleEdges = 64;
