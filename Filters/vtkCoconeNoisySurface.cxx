@@ -46,6 +46,7 @@ vtkCoconeNoisySurface::vtkCoconeNoisySurface()
   this->TrimmingFraction = defaults.Estimation.TrimmingFraction;
   this->FitToSamples = defaults.Fit.FitVertices;
   this->SubdivisionLevels = defaults.Fit.SubdivisionLevels;
+  this->RepairSurface = defaults.RepairSurface;
   this->FeatureSizeIterations = defaults.FeatureSizeIterations;
   this->NumberOfThreads = static_cast<int>(defaults.Estimation.Threads);
 }
@@ -63,6 +64,7 @@ void vtkCoconeNoisySurface::UseThesisConstants()
   const faithful::SampleFitParameters none = faithful::SampleFitParameters::None();
   this->FitToSamples = none.FitVertices;
   this->SubdivisionLevels = none.SubdivisionLevels;
+  this->RepairSurface = false;
   this->Modified();
 }
 
@@ -117,6 +119,7 @@ int vtkCoconeNoisySurface::RequestData(
   parameters.Fit.FitCentres = this->FitToSamples;
   parameters.Fit.FitVertices = this->FitToSamples;
   parameters.Fit.SubdivisionLevels = this->SubdivisionLevels;
+  parameters.RepairSurface = this->RepairSurface;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
 
   faithful::SurfaceReconstructionResult result;
@@ -152,6 +155,9 @@ int vtkCoconeNoisySurface::RequestData(
   AddFieldValue(surfaceOutput, "CoconeAngleUsed", vtkMath::DegreesFromRadians(result.Cocone.ThetaUsed));
   AddFieldValue(surfaceOutput, "NotConverged", static_cast<double>(result.NotConverged));
   AddFieldValue(surfaceOutput, "Outliers", static_cast<double>(result.OutlierCount));
+  AddFieldValue(surfaceOutput, "RemovedUnsupported", static_cast<double>(result.Cocone.RemovedUnsupported));
+  AddFieldValue(surfaceOutput, "RemovedNonManifold", static_cast<double>(result.Cocone.RemovedNonManifold));
+  AddFieldValue(surfaceOutput, "HolesFilled", static_cast<double>(result.Cocone.HolesFilled));
   AddFieldValue(surfaceOutput, "Closed", result.Topology.IsClosedManifold() ? 1.0 : 0.0);
   AddFieldValue(surfaceOutput, "Components", static_cast<double>(result.Topology.Components));
   AddFieldValue(surfaceOutput, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
@@ -217,6 +223,7 @@ void vtkCoconeNoisySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TrimmingFraction: " << this->TrimmingFraction << "\n";
   os << indent << "FitToSamples: " << (this->FitToSamples ? "On" : "Off") << "\n";
   os << indent << "SubdivisionLevels: " << this->SubdivisionLevels << "\n";
+  os << indent << "RepairSurface: " << (this->RepairSurface ? "On" : "Off") << "\n";
   os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";

@@ -14,7 +14,9 @@
  * at sharp edges and keeps the outer boundary of each component. Beyond the thesis
  * (FitToSamples, SubdivisionLevels) the centres and then the surface are fitted to the
  * samples, and edges whose fitted midpoint is significantly off the chord are split
- * (topology unchanged).
+ * (topology unchanged); with RepairSurface, triangles no samples lie under are removed,
+ * and an extraction that is not a closed manifold is made one where the samples support
+ * it (non-manifold edges resolved, holes with samples under them closed).
  *
  * Lengths are in units of the minimum local feature size, FeatureSize (0 = estimate it
  * from the data: see README). The output does not depend on the position, orientation
@@ -27,8 +29,8 @@
  * FitToSamples) and
  * SourceSampleId (the sample of the vertex's
  * centre, -1 for a subdivision vertex); field data FeatureSize,
- * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, Closed, Components,
- * EulerCharacteristic.
+ * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, RemovedUnsupported,
+ * RemovedNonManifold, HolesFilled, Closed, Components, EulerCharacteristic.
  * Output port 1: every estimated centre point (one vertex each) with arrays
  * EstimatedNormal, InitialRadius (r_p), CoarseRadius, CoarseWidth, TubeRadius,
  * CylinderHeight, RefinedCount, CoarseConverged, Selected (1 selected, 0 pruned,
@@ -177,6 +179,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Beyond the thesis: check the extracted surface against the samples before the fit.
+   * Triangles with no samples under them are removed (the walk caps the rim of an open
+   * sample with a few long triangles across the missing part). Where the extraction is
+   * then not a closed manifold (a sample too sparse for the walk, e.g. the bunny at 1e4
+   * samples), each non-manifold edge keeps its flattest pair of triangles, pinched
+   * vertices are split, and holes of at most 64 edges and 6 feature sizes across are
+   * closed when samples lie under their patch (the rim of an open sample and a loop
+   * around a handle stay open). Default on; off for the thesis's output.
+   */
+  vtkSetMacro(RepairSurface, bool);
+  vtkGetMacro(RepairSurface, bool);
+  vtkBooleanMacro(RepairSurface, bool);
+  ///@}
+
+  ///@{
   /** Rounds of the feature-size estimate when FeatureSize is 0. Default 2. */
   vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
   vtkGetMacro(FeatureSizeIterations, int);
@@ -226,6 +244,7 @@ protected:
   double TrimmingFraction;
   bool FitToSamples;
   int SubdivisionLevels;
+  bool RepairSurface;
   int FeatureSizeIterations;
   int NumberOfThreads;
   double UsedFeatureSize = 0.0;

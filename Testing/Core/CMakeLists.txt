@@ -12,6 +12,7 @@ add_executable(FaithfulCoreTests
   TestSurfaceReconstruction.cxx
   TestSampleFit.cxx)
 target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
+target_compile_definitions(FaithfulCoreTests PRIVATE "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")
 # The engine test instantiates the CGAL refinement engine itself.
 target_link_libraries(FaithfulCoreTests PRIVATE Faithful::Core CGAL::CGAL GTest::gtest_main)
 include(GoogleTest)

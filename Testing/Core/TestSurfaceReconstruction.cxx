@@ -4,6 +4,7 @@
 #include "CenterPoints/CenterPointEstimator.h"
 #include "MeshDistance.h"
 #include "NoisySurfaceSamples.h"
+#include "OffFile.h"
 #include "SurfaceReconstruction/Cocone.h"
 #include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
 
@@ -520,7 +521,9 @@ TEST(SurfaceReconstruction, BadInputIsReported)
 
 TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
 {
-  // A hemisphere: Cocone's manifold extraction deletes triangles at boundary edges.
+  // A hemisphere of the unit sphere: its estimated unit is about the radius, and the walk
+  // closes its rim with a few triangles across the missing half (edges of up to 1.9).
+  // No samples lie under them: RepairSurface removes them and the rim stays open.
   test::SurfaceSample sample = test::SampleSurface(test::Sphere(), 20000, 0.002, 9);
   PointList<3> half;
   for (const Vec3& p : sample.Noisy)
@@ -530,9 +533,62 @@ TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
       half.push_back(p);
     }
   }
+  auto capTriangles = [](const TriangleMesh& mesh) {
+    std::size_t inside = 0;
+    for (const Triangle& t : mesh.Triangles)
+    {
+      inside += (mesh.Points[t[0]] + mesh.Points[t[1]] + mesh.Points[t[2]]).norm() / 3.0 < 0.9 ? 1 : 0;
+    }
+    return inside;
+  };
+  SurfaceReconstructionParameters parameters;
+  parameters.RepairSurface = false;
+  const SurfaceReconstructionResult plain = ReconstructSurface(half, parameters);
+  ASSERT_GT(capTriangles(plain.Surface), 0u) << "the walk no longer caps the rim";
   const SurfaceReconstructionResult result = ReconstructSurface(half, SurfaceReconstructionParameters{});
   EXPECT_FALSE(result.Topology.IsClosedManifold());
+  EXPECT_GT(result.Topology.BoundaryEdges, 0u);
+  EXPECT_EQ(result.Topology.NonManifoldEdges, 0u);
+  EXPECT_EQ(result.Topology.Components, 1u);
+  EXPECT_EQ(result.Topology.EulerCharacteristic, 1); // a disk
+  EXPECT_GT(result.Cocone.RemovedUnsupported, 0u);
+  EXPECT_EQ(capTriangles(result.Surface), 0u);
   ASSERT_FALSE(result.Warnings.empty());
+}
+
+TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAClosedGenusZeroSurface)
+{
+  // 1e4 samples of the Stanford bunny (0.1% noise): the ears are 1.7 to 3.4 sample
+  // spacings thick, and the walk leaves non-manifold edges and holes there. The repair
+  // keeps the flattest pair at each bad edge and closes the holes, all of which have
+  // samples under their patches: the right topology, close to the surface.
+  TriangleMesh bunny;
+  std::string why;
+  ASSERT_TRUE(faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", bunny, why)) << why;
+  const double diagonal = SampleDiagonal(bunny.Points);
+  const PointList<3> samples = test::SampleMesh(bunny, 10000, 0.001 * diagonal, 11);
+  SurfaceReconstructionParameters parameters;
+  parameters.RepairSurface = false;
+  const SurfaceReconstructionResult plain = ReconstructSurface(samples, parameters);
+  ASSERT_FALSE(plain.Topology.IsClosedManifold()) << "the case no longer needs the repair";
+  const SurfaceReconstructionResult result = ReconstructSurface(samples, SurfaceReconstructionParameters{});
+  EXPECT_TRUE(result.Topology.IsClosedManifold());
+  EXPECT_EQ(result.Topology.Components, 1u);
+  EXPECT_EQ(result.Topology.EulerCharacteristic, 2);
+  EXPECT_GT(result.Cocone.HolesFilled, 0u);
+  double volume = 0.0; // positive when oriented outward
+  for (const Triangle& t : result.Surface.Triangles)
+  {
+    const PointList<3>& p = result.Surface.Points;
+    volume += p[t[0]].dot(p[t[1]].cross(p[t[2]])) / 6.0;
+  }
+  EXPECT_GT(volume, 0.0);
+  // Measured: Hausdorff 0.0164, mean 0.00061 of the diagonal (dense truth of 1e5 points).
+  const test::MeshDistance truth(bunny);
+  const test::DistanceSummary d = test::MeshToSurface(
+    result.Surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, 20000, 0.0, 77));
+  EXPECT_LT(d.Hausdorff / diagonal, 0.02);
+  EXPECT_LT(d.Mean / diagonal, 0.0008);
 }
 
 TEST(SurfaceReconstruction, DuplicatesAndHugeMagnitudesAreHandled)
@@ -569,9 +625,10 @@ namespace faithful
 TEST(SurfaceReconstruction, RepairSurfaceMakesASparseExtractionManifold)
 {
   // 300 samples of a torus are too few for the walk: its output has non-manifold edges.
-  // RepairSurface (off by default) keeps the flattest pair at each, one component.
+  // RepairSurface keeps the flattest pair at each, one component.
   const test::SurfaceSample sample = test::SampleSurface(test::Torus(), 300, 0.003, 5);
   SurfaceReconstructionParameters parameters;
+  parameters.RepairSurface = false;
   const SurfaceReconstructionResult plain = ReconstructSurface(sample.Noisy, parameters);
   ASSERT_GT(plain.Topology.NonManifoldEdges, 0u) << "the case no longer needs the repair";
   parameters.RepairSurface = true;

@@ -219,7 +219,7 @@ TEST(FillSmallHoles, ClosesAMissingFaceOrientedLikeTheMesh)
   TriangleMesh cube = test::UnitCube();
   cube.Triangles.erase(cube.Triangles.begin(), cube.Triangles.begin() + 2); // the face z = 0
   ASSERT_EQ(AnalyzeTopology(cube.Triangles).BoundaryEdges, 4u);
-  EXPECT_EQ(FillSmallHoles(cube, 8, 2.0, 2.0, 0.7), 1u);
+  EXPECT_EQ(FillSmallHoles(cube, 8, 2.0), 1u);
   const MeshTopology topology = AnalyzeTopology(cube.Triangles);
   EXPECT_TRUE(topology.IsClosedManifold());
   EXPECT_TRUE(topology.Orientable);
@@ -234,20 +234,37 @@ TEST(FillSmallHoles, ClosesAMissingFaceOrientedLikeTheMesh)
   }
 }
 
-TEST(FillSmallHoles, LeavesTheRimsOfATubeOpen)
+TEST(FillSmallHoles, TheBoundsAndThePatchTestDecide)
 {
-  // An open cylinder: its rims are loops around a handle-like tube, the surface's normals
-  // across them. Only a diameter bound below the rims' own lets them be capped.
+  // An open cylinder of radius 1: two rims of 16 edges, 2 across.
   TriangleMesh tube = test::Cylinder(16, 4);
   tube.Triangles.resize(2 * 16 * 4); // the side only, without the two caps
   ASSERT_EQ(AnalyzeTopology(tube.Triangles).BoundaryEdges, 32u);
   TriangleMesh filled = tube;
-  EXPECT_EQ(FillSmallHoles(filled, 64, 1.0, 10.0, 0.7), 0u);
+  // The patch test sees each rim's least-area patch: 14 triangles, all on the rim's plane.
+  std::size_t asked = 0;
+  EXPECT_EQ(FillSmallHoles(filled, 64, 10.0, [&](const std::vector<Triangle>& patch) {
+    ++asked;
+    EXPECT_EQ(patch.size(), 14u);
+    for (const Triangle& t : patch)
+    {
+      const double z = filled.Points[t[0]].z();
+      EXPECT_EQ(filled.Points[t[1]].z(), z);
+      EXPECT_EQ(filled.Points[t[2]].z(), z);
+    }
+    return false;
+  }), 0u);
+  EXPECT_EQ(asked, 2u);
   EXPECT_EQ(filled.Triangles.size(), tube.Triangles.size());
-  EXPECT_EQ(FillSmallHoles(filled, 64, 10.0, 10.0, 0.7), 2u);
-  EXPECT_TRUE(AnalyzeTopology(filled.Triangles).IsClosedManifold());
-  // Too many edges for the bound: left open.
-  filled = tube;
-  EXPECT_EQ(FillSmallHoles(filled, 8, 10.0, 10.0, 0.7), 0u);
+  // Too wide or too many edges for the bounds: not even asked.
+  EXPECT_EQ(FillSmallHoles(filled, 64, 1.9, [](const std::vector<Triangle>&) { return true; }), 0u);
+  EXPECT_EQ(FillSmallHoles(filled, 8, 10.0, [](const std::vector<Triangle>&) { return true; }), 0u);
+  EXPECT_EQ(filled.Triangles.size(), tube.Triangles.size());
+  // Accepted: closed, and oriented like the side (one orientable closed manifold).
+  EXPECT_EQ(FillSmallHoles(filled, 64, 10.0), 2u);
+  const MeshTopology topology = AnalyzeTopology(filled.Triangles);
+  EXPECT_TRUE(topology.IsClosedManifold());
+  EXPECT_TRUE(topology.Orientable);
+  EXPECT_EQ(topology.EulerCharacteristic, 2);
 }
 } // namespace faithful

@@ -46,7 +46,11 @@ def main():
         failures.append("three points: no error, or a non-empty output")
 
     f = vtkCoconeNoisySurface()
+    if not f.GetRepairSurface():
+        failures.append("RepairSurface is off by default")
     f.UseThesisConstants()
+    if f.GetRepairSurface() or f.GetFitToSamples():
+        failures.append("UseThesisConstants: RepairSurface %d, FitToSamples %d" % (f.GetRepairSurface(), f.GetFitToSamples()))
     if abs(f.GetGamma() - 0.125) > 1e-12 or abs(f.GetPruningExponent() - 0.125) > 1e-12 or not f.GetEstimateAllCenters():
         failures.append("UseThesisConstants: Gamma %g, PruningExponent %g, EstimateAllCenters %d"
                         % (f.GetGamma(), f.GetPruningExponent(), f.GetEstimateAllCenters()))

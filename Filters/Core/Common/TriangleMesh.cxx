@@ -613,12 +613,11 @@ std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf,
   return before - triangles.size();
 }
 
-std::size_t FillSmallHoles(
-  TriangleMesh& mesh, std::size_t maxEdges, double anyDiameter, double maxDiameter, double minAlignment)
+std::size_t FillSmallHoles(TriangleMesh& mesh, std::size_t maxEdges, double maxDiameter,
+  const std::function<bool(const std::vector<Triangle>& patch)>& accept)
 {
   const PointList<3>& points = mesh.Points;
   std::vector<Triangle>& triangles = mesh.Triangles;
-  const PointList<3> vertexNormals = VertexNormals(mesh); // of the mesh before any fill
   // Boundary edges as the mesh traverses them: a -> b with no triangle traversing b -> a.
   // In a 2-manifold each boundary vertex starts exactly one.
   const EdgeIndex edges(triangles);
@@ -636,6 +635,7 @@ std::size_t FillSmallHoles(
   std::vector<std::uint32_t> loop;
   std::vector<double> cost;
   std::vector<std::uint32_t> split;
+  std::vector<Triangle> patch;
   std::unordered_map<std::uint32_t, char> visited;
   for (const auto& start : next)
   {
@@ -672,27 +672,6 @@ std::size_t FillSmallHoles(
       }
     }
     if (diameter > maxDiameter)
-    {
-      continue;
-    }
-    // A hole in a surface has the surface's normals along the loop's own (its vector
-    // area); a loop around a handle has them across it.
-    Vec3 loopNormal = Vec3::Zero();
-    for (std::size_t i = 0; i < k; ++i)
-    {
-      loopNormal += points[loop[i]].cross(points[loop[(i + 1) % k]]);
-    }
-    double alignment = 0.0;
-    if (loopNormal.norm() > 0.0)
-    {
-      loopNormal.normalize();
-      for (const std::uint32_t a : loop)
-      {
-        alignment += std::abs(vertexNormals[a].dot(loopNormal));
-      }
-      alignment /= static_cast<double>(k);
-    }
-    if (diameter > anyDiameter && alignment < minAlignment)
     {
       continue;
     }
@@ -741,6 +720,7 @@ std::size_t FillSmallHoles(
       continue;
     }
     // The mesh traverses loop[i] -> loop[i + 1]; the fill the other way: (m, i, j).
+    patch.clear();
     std::vector<std::pair<std::size_t, std::size_t>> stack{ { 0, k - 1 } };
     while (!stack.empty())
     {
@@ -751,10 +731,15 @@ std::size_t FillSmallHoles(
         continue;
       }
       const std::size_t m = split[i * k + j];
-      triangles.push_back({ loop[m], loop[i], loop[j] });
+      patch.push_back({ loop[m], loop[i], loop[j] });
       stack.emplace_back(i, m);
       stack.emplace_back(m, j);
     }
+    if (accept && !accept(patch))
+    {
+      continue;
+    }
+    triangles.insert(triangles.end(), patch.begin(), patch.end());
     ++closed;
   }
   return closed;

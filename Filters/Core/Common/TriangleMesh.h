@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace faithful
@@ -183,14 +184,12 @@ bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint3
 std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent);
 
 /// Closes each boundary loop of an oriented 2-manifold that has at most maxEdges edges and
-/// whose vertices lie within anyDiameter of each other, or within maxDiameter where the
-/// mesh's normals at them are on average along the loop's own normal (mean |cos| >=
-/// minAlignment: a hole, where a loop around a handle or the rim of an open surface has
-/// them across), with the least-area triangulation that adds no edge the mesh already
-/// has (dynamic programming over the loop), oriented like the mesh. Returns the number of
-/// loops closed.
-std::size_t FillSmallHoles(
-  TriangleMesh& mesh, std::size_t maxEdges, double anyDiameter, double maxDiameter, double minAlignment);
+/// whose vertices lie within maxDiameter of each other with the least-area triangulation
+/// that adds no edge the mesh already has (dynamic programming over the loop), oriented
+/// like the mesh, when `accept` (if given) accepts that patch (its triangles index the
+/// mesh's points). Returns the number of loops closed.
+std::size_t FillSmallHoles(TriangleMesh& mesh, std::size_t maxEdges, double maxDiameter,
+  const std::function<bool(const std::vector<Triangle>& patch)>& accept = nullptr);
 
 /// Unit normal of each triangle (zero for a degenerate one).
 PointList<3> TriangleNormals(const TriangleMesh& mesh);

@@ -40,7 +40,9 @@ struct CoconeReport
   std::size_t Output = 0;       ///< triangles of the outer boundaries
   std::size_t OrientationConflicts = 0; ///< edges the walk used twice in one direction
   /// Beyond the thesis (SurfaceReconstructionParameters::RepairSurface): triangles removed
-  /// to make an open extraction a 2-manifold, and the small holes then closed.
+  /// because no samples lie under them, those removed to make an open extraction a
+  /// 2-manifold, and the small holes then closed.
+  std::size_t RemovedUnsupported = 0;
   std::size_t RemovedNonManifold = 0;
   std::size_t HolesFilled = 0;
   double ThetaUsed = 0.0;

@@ -3,6 +3,7 @@
 
 #include "CenterPoints/Pruning.h"
 #include "Common/KdTree.h"
+#include "Common/Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -281,17 +282,20 @@ double EstimateSurfaceFeatureSize(const PointList<3>& allSamples,
 
 namespace
 {
+double LongestEdge(const PointList<3>& points, const Triangle& t)
+{
+  return std::sqrt(std::max({ (points[t[1]] - points[t[0]]).squaredNorm(), (points[t[2]] - points[t[1]]).squaredNorm(),
+    (points[t[0]] - points[t[2]]).squaredNorm() }));
+}
+
 double LongestEdge(const TriangleMesh& mesh)
 {
   double longest = 0.0;
   for (const Triangle& t : mesh.Triangles)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      longest = std::max(longest, (mesh.Points[t[k]] - mesh.Points[t[(k + 1) % 3]]).squaredNorm());
-    }
+    longest = std::max(longest, LongestEdge(mesh.Points, t));
   }
-  return std::sqrt(longest);
+  return longest;
 }
 
 bool IsClosed(const SurfaceReconstructionResult& result)
@@ -323,17 +327,95 @@ std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result)
     "too noisy for the feature size";
 }
 
-/// SurfaceReconstructionParameters::RepairSurface on the extracted surface (before the
-/// fit): made a 2-manifold, its small holes closed, the vertices no triangle uses dropped;
-/// the not-closed warning says what is left.
-void RepairOpenSurface(SurfaceReconstructionResult& result, const SurfaceReconstructionParameters& parameters)
+/// Whether samples lie under the patch. Each triangle is gridded at half the local
+/// spacing s (the radius of the `neighbours` samples nearest to the sample nearest its
+/// centroid); at least `fraction` of the grid points must have a sample within s, and
+/// every one within 2 s. In a sampled region the largest empty disk is below s: n uniform
+/// random samples leave gaps of radius about sqrt(ln(n) / (pi density)), and s is
+/// sqrt(k / (pi density)) for k neighbours: 32 keeps ln(n) / k below 1 at n = 1e6 even
+/// when every sample is doubled (k = 16 failed on a doubled sphere: gaps of 1.4 s).
+bool SamplesUnderPatch(const PointList<3>& points, const std::vector<Triangle>& patch, const PointList<3>& samples,
+  const KdTree<3>& sampleTree, std::size_t neighbours, double fraction)
 {
+  std::vector<std::uint32_t> ids;
+  std::vector<double> squaredDistances;
+  std::size_t near = 0;
+  std::size_t total = 0;
+  bool everywhere = true;
+  for (const Triangle& t : patch)
+  {
+    const Vec3& a = points[t[0]];
+    const Vec3& b = points[t[1]];
+    const Vec3& c = points[t[2]];
+    sampleTree.Nearest((a + b + c) / 3.0, 1, ids, squaredDistances);
+    if (ids.empty())
+    {
+      return false;
+    }
+    sampleTree.Nearest(samples[ids[0]], neighbours, ids, squaredDistances);
+    const double spacing = std::sqrt(squaredDistances.back());
+    if (!(spacing > 0.0))
+    {
+      continue; // coincident samples: no spacing, nothing to say
+    }
+    // Half-spacing steps, at most 8 per side (45 points): what is sought is an empty
+    // region of several spacings (a cap across a gap), and the walk's triangles span up to
+    // 20 spacings where the sample is dense against the unit (the genus-2 chain at 1e6:
+    // 64 steps per side cost 2.3 s of its 11 s).
+    const int m = std::clamp(static_cast<int>(std::ceil(2.0 * LongestEdge(points, t) / spacing)), 1, 8);
+    for (int i = 0; i <= m; ++i)
+    {
+      for (int j = 0; i + j <= m; ++j)
+      {
+        const Vec3 q = a + (static_cast<double>(i) / m) * (b - a) + (static_cast<double>(j) / m) * (c - a);
+        sampleTree.Nearest(q, 1, ids, squaredDistances);
+        const double d2 = squaredDistances.empty() ? INFINITY : squaredDistances[0];
+        near += d2 <= spacing * spacing ? 1 : 0;
+        everywhere &= d2 <= 4.0 * spacing * spacing;
+        ++total;
+      }
+    }
+  }
+  return everywhere && near >= fraction * static_cast<double>(total);
+}
+
+void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samples, const KdTree<3>* sampleTree,
+  const SurfaceReconstructionParameters& parameters)
+{
+  std::optional<KdTree<3>> ownTree;
+  if (!sampleTree)
+  {
+    sampleTree = &ownTree.emplace(samples);
+  }
+  const double unit = result.FeatureSize;
+  // A loop around a handle of radius R has 1 - (1 - s / R)^2 of its patch within s of
+  // the handle's samples: 0.9 rejects R above 1.5 s.
+  const std::size_t neighbours = parameters.HoleSupportNeighbours;
+  const double fraction = parameters.HoleSupportFraction;
+  TriangleMesh& surface = result.Surface;
+  const std::size_t before = surface.Triangles.size();
+  std::vector<char> unsupported(surface.Triangles.size(), 0);
+  ParallelFor(surface.Triangles.size(), [&](std::size_t t) {
+    unsupported[t] = !SamplesUnderPatch(surface.Points, { surface.Triangles[t] }, samples, *sampleTree, neighbours, fraction);
+  }, nullptr, 0.0, 1.0, parameters.Estimation.Threads);
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    if (!unsupported[t])
+    {
+      surface.Triangles[kept++] = surface.Triangles[t];
+    }
+  }
+  surface.Triangles.resize(kept);
+  result.Cocone.RemovedUnsupported = before - surface.Triangles.size();
+  if (result.Cocone.RemovedUnsupported == 0 && IsClosed(result))
+  {
+    return;
+  }
   // Debris of the repair: open pieces of under 20 triangles (a closed piece of a surface
   // whose feature size is the unit has far more).
   constexpr std::size_t smallestPiece = 20;
   const std::string openBefore = OpenSurfaceWarning(result); // replaced below
-  const double unit = result.FeatureSize;
-  TriangleMesh& surface = result.Surface;
   std::vector<std::uint32_t> copyOf;
   auto makeManifold = [&] {
     const std::size_t before = surface.Points.size();
@@ -351,8 +433,10 @@ void RepairOpenSurface(SurfaceReconstructionResult& result, const SurfaceReconst
   // repair then opens a smaller hole, closed in the next round.
   for (int round = 0; round < 4; ++round)
   {
-    const std::size_t filled = FillSmallHoles(surface, parameters.MaxHoleEdges, parameters.SafeHoleDiameter * unit,
-      parameters.MaxHoleDiameter * unit, parameters.MinHoleAlignment);
+    const std::size_t filled =
+      FillSmallHoles(surface, parameters.MaxHoleEdges, parameters.MaxHoleDiameter * unit, [&](const std::vector<Triangle>& patch) {
+        return SamplesUnderPatch(surface.Points, patch, samples, *sampleTree, neighbours, fraction);
+      });
     result.Cocone.HolesFilled += filled;
     const std::size_t removed = makeManifold();
     result.Cocone.RemovedNonManifold += removed;
@@ -384,8 +468,9 @@ void RepairOpenSurface(SurfaceReconstructionResult& result, const SurfaceReconst
   result.Topology = AnalyzeTopology(surface.Triangles);
   result.Warnings.erase(
     std::remove(result.Warnings.begin(), result.Warnings.end(), openBefore), result.Warnings.end());
-  result.Warnings.push_back("the extraction was repaired: " + std::to_string(result.Cocone.RemovedNonManifold) +
-    " triangles removed at non-manifold edges, " + std::to_string(result.Cocone.HolesFilled) +
+  result.Warnings.push_back("the extraction was repaired: " + std::to_string(result.Cocone.RemovedUnsupported) +
+    " triangles removed where no samples lie, " + std::to_string(result.Cocone.RemovedNonManifold) +
+    " at non-manifold edges, " + std::to_string(result.Cocone.HolesFilled) +
     " holes closed (RepairSurface)");
   if (!result.Topology.IsClosedManifold())
   {
@@ -584,9 +669,9 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   // The repair comes last, on the result of the unit finally used: a unit that is too
   // coarse must leave its holes open for the retry to see them.
-  if (parameters.RepairSurface && !IsClosed(result) && !result.Surface.Triangles.empty())
+  if (parameters.RepairSurface && !result.Surface.Triangles.empty())
   {
-    RepairOpenSurface(result, parameters);
+    RepairSurface(result, samples, fitTree ? &*fitTree : nullptr, parameters);
   }
   if (fit && !result.Surface.Triangles.empty())
   {

@@ -49,24 +49,23 @@ struct SurfaceReconstructionParameters
   /// (vertices are the selected centres). UniformNoise, Threads and FeatureSize are set
   /// here from Estimation (TrimmingFraction = 0 means uniform noise) and the unit used.
   SampleFitParameters Fit;
-  /// Beyond the thesis: where no extraction is a closed manifold at any unit tried (a
-  /// sample too sparse for the walk: the bunny at 1e4 samples), the result's extraction is
-  /// made an oriented 2-manifold with boundary before the fit (MakeManifold) and its holes of at most MaxHoleEdges edges are
-  /// closed (FillSmallHoles) when their diameter is below SafeHoleDiameter, or below
-  /// MaxHoleDiameter where the surface's normals around them are on average within
-  /// acos(MinHoleAlignment) of the hole's own normal. Lengths in feature-size units: a
-  /// loop around a handle spans at least the handle's thickness, two units (less where
-  /// the unit is overestimated: hence one), and has the normals across it, as has the rim
-  /// of an open sample: they stay open. Off by default: the bunny at 1e4 (0.1% noise)
-  /// comes out manifold with one component and four holes (chi -2) instead of 69
-  /// non-manifold edges, 9 such vertices and chi -17, but its Hausdorff distance grows
-  /// from 0.0163 to 0.0197 of the diagonal (the removed sheets covered the ears), and the
-  /// eroded rim of an open sample (a hemisphere) is aligned enough to be capped.
-  bool RepairSurface = false;
+  /// Beyond the thesis: the extracted surface is checked against the samples before the
+  /// fit. A triangle is supported when samples lie under it: gridded at half the local
+  /// spacing s (the radius of the HoleSupportNeighbours samples nearest the sample nearest
+  /// its centroid), at least HoleSupportFraction of the grid points have a sample within
+  /// s and all within 2 s. Unsupported triangles are removed (the walk caps the rim of an
+  /// open sample with a few triangles across the missing part). An extraction that is
+  /// then not a closed manifold (a sample too sparse for the walk: the bunny at 1e4
+  /// samples) is made an oriented 2-manifold with boundary (MakeManifold) and each hole of
+  /// at most MaxHoleEdges edges and MaxHoleDiameter feature sizes across is closed
+  /// (FillSmallHoles) when its patch is supported. A hole the walk left where the surface
+  /// was sampled is; the rim of an open sample and a loop around a handle (its patch
+  /// crosses the handle's inside) are not, and stay open.
+  bool RepairSurface = true;
   std::size_t MaxHoleEdges = 64;
-  double SafeHoleDiameter = 1.0;
   double MaxHoleDiameter = 6.0;
-  double MinHoleAlignment = 0.7;
+  std::size_t HoleSupportNeighbours = 32;
+  double HoleSupportFraction = 0.9;
   /// Rounds of the feature-size estimate when Estimation.FeatureSize <= 0.
   int FeatureSizeIterations = 2;
   /// The estimate's pilot reconstructions use at most this many samples (every k-th).
