@@ -7,6 +7,7 @@ add_executable(FaithfulCoreTests
   TestChewMesher.cxx
   TestRefinementEngine.cxx
   TestTriangleMesh.cxx
+  TestHullTree2.cxx
   TestPiecewiseSmoothComplex.cxx
   TestDelPSC.cxx
   TestSurfaceReconstruction.cxx

@@ -34,15 +34,13 @@ struct NeighbourhoodIndex<2> : HullTree2
   }
 };
 
-template <>
-Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, double radius)
+namespace
 {
-  // The strip of a point set is the strip of its convex hull: the tree hands over the
-  // hulls of the nodes inside the disk and the points of the leaves its boundary cuts.
-  thread_local PointList<2> candidates;
+/// Minimum-width strip of the hull of `candidates` (CGAL, exact predicates: rotating
+/// calipers); the hull into `hull`.
+Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>& hull)
+{
   thread_local std::vector<Kernel::Point_2> input;
-  thread_local std::vector<Kernel::Point_2> hull;
-  index.DiskHullCandidates(center, radius, candidates);
   input.clear();
   hull.clear();
   for (const Vec2& p : candidates)
@@ -64,7 +62,6 @@ Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, doub
     slab.Width = 0.0;
     return slab;
   }
-  // Rotating calipers over the hull (CGAL): exact minimum-width strip.
   std::array<Kernel::Line_2, 2> lines;
   const auto end = CGAL::min_strip_2(hull.begin(), hull.end(), lines.begin());
   if (end - lines.begin() < 2)
@@ -76,6 +73,51 @@ Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, doub
   slab.Normal = normal.normalized();
   slab.Width = std::sqrt(CGAL::squared_distance(lines[1].point(0), lines[0]));
   return slab;
+}
+} // namespace
+
+template <>
+Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, double radius)
+{
+  // The strip of a point set is the strip of its convex hull: the tree hands over the
+  // hulls of the nodes inside the disk and the points of the leaves its boundary cuts.
+  // Consecutive calls of a thread are neighbouring disks (Morton order, or the next
+  // radius of the same sample) whose strips point almost the same way: first only the
+  // points that hold the extent along the directions within a cone around the previous
+  // strip's normal are taken, without those other points exceed (the ends of the disk,
+  // most of the candidates). Where the strip of these lies in the cone it is the strip
+  // of all (a subset is nowhere wider, and along the cone it is as wide): exact, the same
+  // hull edge and antipodal vertex; otherwise the whole hull is taken.
+  // Measured (callgrind, 5 000 of 1e6 ellipse samples at noise 0.005, instructions of the
+  // whole estimate): 2 024 M with the whole hull always; with the cone 1 713 M at 0.1 rad,
+  // 1 583 M at 0.03, 1 500 M at 0.01, 1 578 M at 0.003 (more calls fall back).
+  constexpr double coneHalfAngle = 0.01;
+  thread_local PointList<2> candidates;
+  thread_local std::vector<Kernel::Point_2> hull;
+  thread_local PointList<2> seeds; // the previous call's hull
+  thread_local Vec2 previousNormal = Vec2::Zero();
+  thread_local const NeighbourhoodIndex<2>* previousIndex = nullptr;
+  auto remember = [&](const Slab<2>& slab) {
+    seeds.clear();
+    for (const auto& p : hull)
+    {
+      seeds.emplace_back(p.x(), p.y());
+    }
+    previousIndex = &index;
+    previousNormal = slab.Valid ? slab.Normal : Vec2::Zero();
+    return slab;
+  };
+  if (previousIndex == &index && previousNormal.squaredNorm() > 0.5)
+  {
+    index.DiskConeCandidates(center, radius, previousNormal, coneHalfAngle, seeds, candidates);
+    const Slab<2> slab = StripOfHull(candidates, hull);
+    if (slab.Valid && hull.size() > 2 && std::abs(slab.Normal.dot(previousNormal)) >= std::cos(coneHalfAngle))
+    {
+      return remember(slab);
+    }
+  }
+  index.DiskHullCandidates(center, radius, candidates);
+  return remember(StripOfHull(candidates, hull));
 }
 
 template <>

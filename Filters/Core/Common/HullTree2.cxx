@@ -168,6 +168,80 @@ void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) c
     [&](const Vec2& p) { out.push_back(p); });
 }
 
+void HullTree2::DiskConeCandidates(
+  const Vec2& c, double r, const Vec2& n, double halfAngle, const PointList<2>& seeds, PointList<2>& out) const
+{
+  out.clear();
+  const Vec2 t(-n.y(), n.x());
+  const Vec2 u1 = std::cos(halfAngle) * n - std::sin(halfAngle) * t;
+  const Vec2 u2 = std::cos(halfAngle) * n + std::sin(halfAngle) * t;
+  // Per side the point highest along u1 and the one highest along u2, with both of their
+  // projections (the lower side's negated, along -u1 and -u2).
+  struct Highest
+  {
+    double Along1 = -std::numeric_limits<double>::infinity();
+    double Along2 = -std::numeric_limits<double>::infinity();
+  };
+  Highest upper1, upper2, lower1, lower2;
+  // A skipped point or box must be exceeded by more than the rounding of the projections.
+  const double margin = 1e-12 * r;
+  auto exceeded = [&](double along1, double along2, const Highest& a, const Highest& b) {
+    return (a.Along1 > along1 + margin && a.Along2 > along2 + margin) ||
+      (b.Along1 > along1 + margin && b.Along2 > along2 + margin);
+  };
+  auto offer = [&](const Vec2& p) {
+    const Vec2 q = p - c;
+    const double v1 = q.dot(u1);
+    const double v2 = q.dot(u2);
+    if (exceeded(v1, v2, upper1, upper2) && exceeded(-v1, -v2, lower1, lower2))
+    {
+      return;
+    }
+    out.push_back(p);
+    if (v1 > upper1.Along1)
+    {
+      upper1 = { v1, v2 };
+    }
+    if (v2 > upper2.Along2)
+    {
+      upper2 = { v1, v2 };
+    }
+    if (-v1 > lower1.Along1)
+    {
+      lower1 = { -v1, -v2 };
+    }
+    if (-v2 > lower2.Along2)
+    {
+      lower2 = { -v1, -v2 };
+    }
+  };
+  const double r2 = r * r * (1.0 + 1e-12);
+  for (const Vec2& p : seeds)
+  {
+    if ((p - c).squaredNorm() <= r2)
+    {
+      offer(p);
+    }
+  }
+  this->Walk(
+    c, r,
+    [&](const Node& node) {
+      double low1, high1, low2, high2;
+      BoxRange(c, u1, node.Low, node.High, low1, high1);
+      BoxRange(c, u2, node.Low, node.High, low2, high2);
+      return exceeded(high1, high2, upper1, upper2) && exceeded(-low1, -low2, lower1, lower2) ? Region::Outside
+                                                                                               : Region::Inside;
+    },
+    [](const Vec2&) { return true; },
+    [&](const Node& node) {
+      for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
+      {
+        offer(this->Hulls[h]);
+      }
+    },
+    offer);
+}
+
 void HullTree2::TiltedSlabCandidates(
   const Vec2& c, double r, const Vec2& n, double half, double maxTilt, PointList<2>& out) const
 {

@@ -24,6 +24,17 @@ public:
   /// Points whose convex hull is the convex hull of the points within distance r of c.
   void DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const;
 
+  /// The same for the directions within halfAngle (< pi/2) of n and of -n only: points
+  /// whose convex hull has, along every such direction, the same highest projection as
+  /// the points within distance r of c. A node is skipped when one point already found
+  /// projects higher along both edges of the cone (then along all of it: a box's support
+  /// function is convex, a point's linear), on both sides; the seeds that lie in the disk
+  /// (any points of the set, e.g. the previous query's hull) are found first and returned
+  /// too. Exact for those directions: a minimum-width strip of the result whose normal
+  /// lies within the cone is the strip of the points in the disk.
+  void DiskConeCandidates(const Vec2& c, double r, const Vec2& n, double halfAngle, const PointList<2>& seeds,
+    PointList<2>& out) const;
+
   /// Lowest and highest projection of a point set on a direction.
   struct Extent
   {
