@@ -379,6 +379,10 @@ bool SamplesUnderPatch(const PointList<3>& points, const std::vector<Triangle>& 
   return everywhere && near >= fraction * static_cast<double>(total);
 }
 
+/// SurfaceReconstructionParameters::RepairSurface on the extracted surface (before the
+/// fit): the triangles no samples lie under are removed; then, unless it is a closed
+/// manifold, it is made a 2-manifold, its supported holes are closed and the vertices no
+/// triangle uses are dropped; the not-closed warning says what is left.
 void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samples, const KdTree<3>* sampleTree,
   const SurfaceReconstructionParameters& parameters)
 {
