@@ -589,6 +589,22 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAClosedGenusZeroSurface)
     result.Surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, 20000, 0.0, 77));
   EXPECT_LT(d.Hausdorff / diagonal, 0.02);
   EXPECT_LT(d.Mean / diagonal, 0.0008);
+  // The repair's lengths are the sample spacing and the unit: scaled and moved, the same.
+  for (const double scale : { 1e-3, 1e3 })
+  {
+    PointList<3> moved;
+    for (const Vec3& p : samples)
+    {
+      moved.push_back(scale * p + Vec3(3.0 * scale, -scale, 0.5 * scale));
+    }
+    const SurfaceReconstructionResult scaled = ReconstructSurface(moved, SurfaceReconstructionParameters{});
+    EXPECT_TRUE(scaled.Topology.IsClosedManifold()) << scale;
+    EXPECT_EQ(scaled.Topology.EulerCharacteristic, 2) << scale;
+    EXPECT_EQ(scaled.Cocone.HolesFilled, result.Cocone.HolesFilled) << scale;
+    EXPECT_EQ(scaled.Cocone.RemovedNonManifold, result.Cocone.RemovedNonManifold) << scale;
+    EXPECT_NEAR(static_cast<double>(scaled.Surface.Triangles.size()), static_cast<double>(result.Surface.Triangles.size()),
+      0.01 * result.Surface.Triangles.size()) << scale;
+  }
 }
 
 TEST(SurfaceReconstruction, DuplicatesAndHugeMagnitudesAreHandled)
