@@ -15,7 +15,8 @@
 // Each method runs in its own forked child (peak resident memory is its own; it also
 // measures its output): seconds, peak MB, two-sided Hausdorff and mean distance to the
 // true surface over its diagonal, mean normal error (unsigned, degrees, area-weighted
-// vertex normals against the true normal at the closest point), vertices, closed
+// vertex normals against the true normal at the closest point; "own": of the method's
+// own point normals where it makes them, Faithful's Normals array), vertices, closed
 // 2-manifold, components, Euler characteristic. A child is stopped after --timeout
 // seconds (default 600).
 //
@@ -72,6 +73,7 @@ struct Report
   double Hausdorff = 0.0; ///< over the diagonal
   double Mean = 0.0;      ///< over the diagonal
   double NormalError = 0.0;
+  double OwnNormalError = -1.0; ///< of the method's own point normals; < 0: it has none
   std::uint64_t Vertices = 0;
   bool Closed = false;
   std::uint64_t Components = 0;
@@ -93,24 +95,17 @@ struct Truth
 };
 
 /// Distances and normal error of an output mesh against the truth, and its topology.
-/// The peak memory includes what the child inherits (samples, the truth).
-void Measure(const TriangleMesh& output, const Truth& truth, Report& report)
+/// A method's output: the mesh and, when the method makes them, its point normals.
+struct Output
 {
-  const faithful::MeshTopology topology = faithful::AnalyzeTopology(output.Triangles);
-  report.Vertices = topology.Vertices;
-  report.Closed = topology.IsClosedManifold();
-  report.Components = topology.Components;
-  report.Euler = topology.EulerCharacteristic;
-  if (output.Triangles.empty())
-  {
-    report.Hausdorff = report.Mean = INFINITY;
-    return;
-  }
-  const faithful::test::DistanceSummary d = faithful::test::MeshToSurface(output, truth.Distance, truth.Dense);
-  report.Hausdorff = d.Hausdorff / truth.Diagonal;
-  report.Mean = d.Mean / truth.Diagonal;
-  // Normal error at the used vertices, against the true normal at the closest point.
-  const PointList<3> normals = faithful::VertexNormals(output);
+  TriangleMesh Mesh;
+  PointList<3> Normals;
+};
+
+/// Mean unsigned angle (degrees) between the normals at the vertices some triangle uses
+/// and the true normal at the closest point.
+double MeanNormalError(const TriangleMesh& output, const PointList<3>& normals, const Truth& truth)
+{
   std::vector<char> used(output.Points.size(), 0);
   for (const faithful::Triangle& t : output.Triangles)
   {
@@ -124,11 +119,36 @@ void Measure(const TriangleMesh& output, const Truth& truth, Report& report)
     {
       continue;
     }
-    const double c = std::abs(normals[v].dot(truth.Normal(output.Points[v])));
+    const double c = std::abs(normals[v].normalized().dot(truth.Normal(output.Points[v])));
     sum += std::acos(std::min(1.0, c)) * 180.0 / 3.14159265358979323846;
     ++count;
   }
-  report.NormalError = count ? sum / count : 0.0;
+  return count ? sum / count : 0.0;
+}
+
+/// The peak memory includes what the child inherits (samples, the truth).
+void Measure(const Output& result, const Truth& truth, Report& report)
+{
+  const TriangleMesh& output = result.Mesh;
+  const faithful::MeshTopology topology = faithful::AnalyzeTopology(output.Triangles);
+  report.Vertices = topology.Vertices;
+  report.Closed = topology.IsClosedManifold();
+  report.Components = topology.Components;
+  report.Euler = topology.EulerCharacteristic;
+  if (output.Triangles.empty())
+  {
+    report.Hausdorff = report.Mean = INFINITY;
+    return;
+  }
+  const faithful::test::DistanceSummary d = faithful::test::MeshToSurface(output, truth.Distance, truth.Dense);
+  report.Hausdorff = d.Hausdorff / truth.Diagonal;
+  report.Mean = d.Mean / truth.Diagonal;
+  // The same normal for every method: area-weighted from its triangles.
+  report.NormalError = MeanNormalError(output, faithful::VertexNormals(output), truth);
+  if (result.Normals.size() == output.Points.size())
+  {
+    report.OwnNormalError = MeanNormalError(output, result.Normals, truth);
+  }
 }
 
 std::vector<Point> ToCgal(const PointList<3>& points)
@@ -157,21 +177,23 @@ TriangleMesh FromIndexed(const std::vector<Point>& points, const std::vector<std
   return mesh;
 }
 
-TriangleMesh Faithful(const PointList<3>& samples)
+Output Faithful(const PointList<3>& samples)
 {
-  return faithful::ReconstructSurface(samples, faithful::SurfaceReconstructionParameters{}).Surface;
+  faithful::SurfaceReconstructionResult result =
+    faithful::ReconstructSurface(samples, faithful::SurfaceReconstructionParameters{});
+  return { std::move(result.Surface), std::move(result.SurfaceNormals) };
 }
 
-TriangleMesh JetAdvancingFront(const PointList<3>& samples)
+Output JetAdvancingFront(const PointList<3>& samples)
 {
   std::vector<Point> points = ToCgal(samples);
   CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(points, 24);
   std::vector<std::array<std::size_t, 3>> facets;
   CGAL::advancing_front_surface_reconstruction(points.begin(), points.end(), std::back_inserter(facets));
-  return FromIndexed(points, facets);
+  return { FromIndexed(points, facets), {} };
 }
 
-TriangleMesh ScaleSpace(const PointList<3>& samples)
+Output ScaleSpace(const PointList<3>& samples)
 {
   const std::vector<Point> points = ToCgal(samples);
   CGAL::Scale_space_surface_reconstruction_3<Kernel> reconstruction(points.begin(), points.end());
@@ -179,10 +201,10 @@ TriangleMesh ScaleSpace(const PointList<3>& samples)
   reconstruction.reconstruct_surface(CGAL::Scale_space_reconstruction_3::Advancing_front_mesher<Kernel>());
   std::vector<Point> smoothed(reconstruction.points_begin(), reconstruction.points_end());
   std::vector<std::array<std::size_t, 3>> facets(reconstruction.facets_begin(), reconstruction.facets_end());
-  return FromIndexed(smoothed, facets);
+  return { FromIndexed(smoothed, facets), {} };
 }
 
-TriangleMesh Poisson(const PointList<3>& samples)
+Output Poisson(const PointList<3>& samples)
 {
   using PointWithNormal = std::pair<Point, Vector>;
   std::vector<PointWithNormal> points;
@@ -226,7 +248,7 @@ TriangleMesh Poisson(const PointList<3>& samples)
       mesh.Triangles.push_back(t);
     }
   }
-  return mesh;
+  return { mesh, {} };
 }
 
 Truth BunnyTruth(std::string& why)
@@ -280,8 +302,13 @@ void PrintRow(const char* method, const Report& r)
     std::printf("  %-12s %s\n", method, r.Error);
     return;
   }
-  std::printf("  %-12s %8.2f %8.0f %10.5f %10.6f %8.2f %9llu %6s %5llu %5ld\n", method, r.Seconds, r.PeakMB,
-    r.Hausdorff, r.Mean, r.NormalError, static_cast<unsigned long long>(r.Vertices), r.Closed ? "yes" : "no",
+  char own[16] = "-";
+  if (r.OwnNormalError >= 0.0)
+  {
+    std::snprintf(own, sizeof own, "%.2f", r.OwnNormalError);
+  }
+  std::printf("  %-12s %8.2f %8.0f %10.5f %10.6f %8.2f %6s %9llu %6s %5llu %5ld\n", method, r.Seconds, r.PeakMB,
+    r.Hausdorff, r.Mean, r.NormalError, own, static_cast<unsigned long long>(r.Vertices), r.Closed ? "yes" : "no",
     static_cast<unsigned long long>(r.Components), r.Euler);
   std::fflush(stdout);
 }
@@ -326,7 +353,7 @@ int main(int argc, char** argv)
   struct Method
   {
     const char* Name;
-    TriangleMesh (*Run)(const PointList<3>&);
+    Output (*Run)(const PointList<3>&);
   };
   const Method methods[] = { { "faithful", Faithful }, { "jet+AF", JetAdvancingFront },
     { "scale-space", ScaleSpace }, { "Poisson", Poisson } };
@@ -342,8 +369,8 @@ int main(int argc, char** argv)
       const PointList<3> samples = truth.Sample(n, relative * truth.Diagonal);
       std::printf("\n%s (true chi %ld), n = %zu, uniform noise delta = %.2f%% of the diagonal\n", truth.Name.c_str(),
         truth.Euler, n, 100.0 * relative);
-      std::printf("  %-12s %8s %8s %10s %10s %8s %9s %6s %5s %5s\n", "method", "seconds", "peak MB", "Haus/diag",
-        "mean/diag", "normal", "vertices", "closed", "comps", "chi");
+      std::printf("  %-12s %8s %8s %10s %10s %8s %6s %9s %6s %5s %5s\n", "method", "seconds", "peak MB", "Haus/diag",
+        "mean/diag", "normal", "own", "vertices", "closed", "comps", "chi");
       for (const Method& method : methods)
       {
         if (!only.empty() && only != method.Name)
@@ -354,7 +381,7 @@ int main(int argc, char** argv)
           alarm(timeout);
           Report r;
           const auto start = std::chrono::steady_clock::now();
-          const TriangleMesh output = method.Run(samples);
+          const Output output = method.Run(samples);
           r.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           r.PeakMB = faithful::testing::PeakMegabytes();
           alarm(0);
