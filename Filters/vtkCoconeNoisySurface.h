@@ -186,8 +186,8 @@ public:
    * then not a closed manifold (a sample too sparse for the walk, e.g. the bunny at 1e4
    * samples), each non-manifold edge keeps its flattest pair of triangles, pinched
    * vertices are split, and holes of at most 64 edges and 6 feature sizes across are
-   * closed when samples lie under their patch (the rim of an open sample and a loop
-   * around a handle stay open). Default on; off for the thesis's output.
+   * closed when samples lie under their patch and it crosses nothing (the rim of an open
+   * sample and a loop around a handle stay open). Default on; off for the thesis's output.
    */
   vtkSetMacro(RepairSurface, bool);
   vtkGetMacro(RepairSurface, bool);

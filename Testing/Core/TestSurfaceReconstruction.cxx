@@ -556,12 +556,13 @@ TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
   ASSERT_FALSE(result.Warnings.empty());
 }
 
-TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAClosedGenusZeroSurface)
+TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
 {
   // 1e4 samples of the Stanford bunny (0.1% noise): the ears are 1.7 to 3.4 sample
   // spacings thick, and the walk leaves non-manifold edges and holes there. The repair
-  // keeps the flattest pair at each bad edge and closes the holes, all of which have
-  // samples under their patches: the right topology, close to the surface.
+  // keeps the flattest pair at each bad edge and closes the holes whose patch has samples
+  // under it and crosses nothing (the ears' least-area patches cross the ears' sheets:
+  // they stay open).
   TriangleMesh bunny;
   std::string why;
   ASSERT_TRUE(faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", bunny, why)) << why;
@@ -570,12 +571,16 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAClosedGenusZeroSurface)
   SurfaceReconstructionParameters parameters;
   parameters.RepairSurface = false;
   const SurfaceReconstructionResult plain = ReconstructSurface(samples, parameters);
-  ASSERT_FALSE(plain.Topology.IsClosedManifold()) << "the case no longer needs the repair";
+  ASSERT_GT(plain.Topology.NonManifoldEdges, 0u) << "the case no longer needs the repair";
   const SurfaceReconstructionResult result = ReconstructSurface(samples, SurfaceReconstructionParameters{});
-  EXPECT_TRUE(result.Topology.IsClosedManifold());
+  EXPECT_EQ(result.Topology.NonManifoldEdges, 0u);
+  EXPECT_EQ(result.Topology.NonManifoldVertices, 0u);
   EXPECT_EQ(result.Topology.Components, 1u);
-  EXPECT_EQ(result.Topology.EulerCharacteristic, 2);
+  EXPECT_TRUE(result.Topology.Orientable);
+  EXPECT_LT(result.Topology.BoundaryEdges, plain.Topology.BoundaryEdges);
   EXPECT_GT(result.Cocone.HolesFilled, 0u);
+  // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the fit's).
+  EXPECT_LT(4 * CountSelfIntersections(result.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
   double volume = 0.0; // positive when oriented outward
   for (const Triangle& t : result.Surface.Triangles)
   {
@@ -583,13 +588,16 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAClosedGenusZeroSurface)
     volume += p[t[0]].dot(p[t[1]].cross(p[t[2]])) / 6.0;
   }
   EXPECT_GT(volume, 0.0);
-  // Measured: Hausdorff 0.0164, mean 0.00061 of the diagonal (dense truth of 1e5 points).
+  // Measured: Hausdorff 0.0197, mean 0.00061 of the diagonal (dense truth of 1e5 points).
   const test::MeshDistance truth(bunny);
   const test::DistanceSummary d = test::MeshToSurface(
     result.Surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, 20000, 0.0, 77));
-  EXPECT_LT(d.Hausdorff / diagonal, 0.02);
+  EXPECT_LT(d.Hausdorff / diagonal, 0.022);
   EXPECT_LT(d.Mean / diagonal, 0.0008);
-  // The repair's lengths are the sample spacing and the unit: scaled and moved, the same.
+  // The repair's lengths are the sample spacing and the unit: scaled and moved, the same
+  // repair. Not to the count: at this sparsity a tie (the flattest pair at a bad edge)
+  // can go either way with the rounding (measured under valgrind: 92 boundary edges,
+  // chi -1, 90 removed at 1e-3; 93, -2, 94 unscaled).
   for (const double scale : { 1e-3, 1e3 })
   {
     PointList<3> moved;
@@ -598,10 +606,13 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAClosedGenusZeroSurface)
       moved.push_back(scale * p + Vec3(3.0 * scale, -scale, 0.5 * scale));
     }
     const SurfaceReconstructionResult scaled = ReconstructSurface(moved, SurfaceReconstructionParameters{});
-    EXPECT_TRUE(scaled.Topology.IsClosedManifold()) << scale;
-    EXPECT_EQ(scaled.Topology.EulerCharacteristic, 2) << scale;
-    EXPECT_EQ(scaled.Cocone.HolesFilled, result.Cocone.HolesFilled) << scale;
-    EXPECT_EQ(scaled.Cocone.RemovedNonManifold, result.Cocone.RemovedNonManifold) << scale;
+    EXPECT_EQ(scaled.Topology.NonManifoldEdges, 0u) << scale;
+    EXPECT_EQ(scaled.Topology.NonManifoldVertices, 0u) << scale;
+    EXPECT_EQ(scaled.Topology.Components, 1u) << scale;
+    EXPECT_NEAR(static_cast<double>(scaled.Topology.BoundaryEdges), static_cast<double>(result.Topology.BoundaryEdges),
+      0.1 * result.Topology.BoundaryEdges) << scale;
+    EXPECT_NEAR(static_cast<double>(scaled.Cocone.HolesFilled), static_cast<double>(result.Cocone.HolesFilled), 1.0)
+      << scale;
     EXPECT_NEAR(static_cast<double>(scaled.Surface.Triangles.size()), static_cast<double>(result.Surface.Triangles.size()),
       0.01 * result.Surface.Triangles.size()) << scale;
   }

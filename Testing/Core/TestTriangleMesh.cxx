@@ -234,6 +234,22 @@ TEST(FillSmallHoles, ClosesAMissingFaceOrientedLikeTheMesh)
   }
 }
 
+TEST(PatchIntersects, TellsAPatchThatCrossesTheMeshFromOneThatCloses)
+{
+  // The cube without its face z = 0 (vertices 0..3): that face's two triangles close it;
+  // a patch through a point above the cube pierces the face z = 1; one that only touches
+  // the mesh at its own vertices and edges does not.
+  TriangleMesh cube = test::UnitCube();
+  cube.Triangles.erase(cube.Triangles.begin(), cube.Triangles.begin() + 2);
+  cube.Points.emplace_back(0.5, 0.5, 2.0); // 8, above the cube
+  cube.Points.emplace_back(0.5, 0.5, -1.0); // 9, below the open face
+  EXPECT_FALSE(PatchIntersects(cube, { { 0, 2, 3 }, { 0, 3, 1 } }));
+  EXPECT_TRUE(PatchIntersects(cube, { { 0, 3, 8 } })); // through the face z = 1
+  EXPECT_FALSE(PatchIntersects(cube, { { 0, 3, 9 } })); // outside, through the open face only
+  // Two patch triangles that cross each other.
+  EXPECT_TRUE(PatchIntersects(cube, { { 0, 3, 9 }, { 1, 2, 9 } }));
+}
+
 TEST(FillSmallHoles, TheBoundsAndThePatchTestDecide)
 {
   // An open cylinder of radius 1: two rims of 16 edges, 2 across.

@@ -442,7 +442,7 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation short_help="Remove triangles no samples lie under; make a sparse extraction a manifold and close its supported holes.">
-          Beyond the thesis: triangles with no samples under them are removed (the walk caps the rim of an open sample). Where the extraction is then not a closed manifold (a sample too sparse for the walk), each non-manifold edge keeps its flattest pair of triangles, pinched vertices are split, and holes of at most 64 edges and 6 feature sizes across are closed when samples lie under their patch; the rim of an open sample and a loop around a handle stay open. Off for the thesis's output.
+          Beyond the thesis: triangles with no samples under them are removed (the walk caps the rim of an open sample). Where the extraction is then not a closed manifold (a sample too sparse for the walk), each non-manifold edge keeps its flattest pair of triangles, pinched vertices are split, and holes of at most 64 edges and 6 feature sizes across are closed when samples lie under their patch and it crosses neither itself nor the mesh; the rim of an open sample and a loop around a handle stay open. Off for the thesis's output.
         </Documentation>
       </IntVectorProperty>
 

@@ -328,18 +328,87 @@ PointList<3> VertexNormals(const TriangleMesh& mesh)
   return normals;
 }
 
-std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
+namespace
 {
-  using K = CGAL::Epick;
-  // Float boxes rounded outward (a superset of the overlapping pairs; the exact tests
-  // decide) identified by their triangle's address: half the memory of double boxes with
-  // an explicit id, and box_self_intersection_d copies them once more.
-  using Box = CGAL::Box_intersection_d::Box_with_handle_d<float, 3, const Triangle*,
-    CGAL::Box_intersection_d::ID_FROM_HANDLE>;
-  auto point = [&](std::uint32_t v) {
-    const Vec3& p = mesh.Points[v];
-    return K::Point_3(p.x(), p.y(), p.z());
-  };
+using IntersectionKernel = CGAL::Epick;
+
+IntersectionKernel::Point_3 KernelPoint(const TriangleMesh& mesh, std::uint32_t v)
+{
+  const Vec3& p = mesh.Points[v];
+  return IntersectionKernel::Point_3(p.x(), p.y(), p.z());
+}
+
+/// Whether two triangles of the mesh meet anywhere but at the vertices and the edge they
+/// share (exact predicates).
+bool TrianglesIntersect(const TriangleMesh& mesh, const Triangle& a, const Triangle& b)
+{
+  using K = IntersectionKernel;
+  auto point = [&](std::uint32_t v) { return KernelPoint(mesh, v); };
+  int shared = 0;
+  int sharedA[3], sharedB[3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a[i] == b[j])
+      {
+        sharedA[shared] = i;
+        sharedB[shared] = j;
+        ++shared;
+      }
+  const K::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2]));
+  const K::Triangle_3 tb(point(b[0]), point(b[1]), point(b[2]));
+  if (shared == 0)
+  {
+    return CGAL::do_intersect(ta, tb);
+  }
+  if (shared == 1)
+  {
+    // Only the shared vertex may be common: the edge of each opposite it must miss the other.
+    // Usually one triangle's other two vertices lie strictly on one side of the other's
+    // plane (two orientation predicates), and then they meet at that vertex only.
+    const int i = sharedA[0], j = sharedB[0];
+    const K::Point_3 &a0 = ta[i], &a1 = ta[(i + 1) % 3], &a2 = ta[(i + 2) % 3];
+    const K::Point_3 &b0 = tb[j], &b1 = tb[(j + 1) % 3], &b2 = tb[(j + 2) % 3];
+    const CGAL::Orientation b1Side = CGAL::orientation(a0, a1, a2, b1);
+    if (b1Side != CGAL::COPLANAR && b1Side == CGAL::orientation(a0, a1, a2, b2))
+    {
+      return false;
+    }
+    const CGAL::Orientation a1Side = CGAL::orientation(b0, b1, b2, a1);
+    if (a1Side != CGAL::COPLANAR && a1Side == CGAL::orientation(b0, b1, b2, a2))
+    {
+      return false;
+    }
+    const K::Segment_3 oppositeA(point(a[(i + 1) % 3]), point(a[(i + 2) % 3]));
+    const K::Segment_3 oppositeB(point(b[(j + 1) % 3]), point(b[(j + 2) % 3]));
+    return CGAL::do_intersect(oppositeA, tb) || CGAL::do_intersect(oppositeB, ta);
+  }
+  if (shared == 2)
+  {
+    // Sharing an edge: they overlap only if coplanar with both apexes on the same side.
+    const int apexA = 3 - sharedA[0] - sharedA[1];
+    const int apexB = 3 - sharedB[0] - sharedB[1];
+    const K::Point_3 p = point(a[sharedA[0]]), q = point(a[sharedA[1]]);
+    const K::Point_3 r = point(a[apexA]), s = point(b[apexB]);
+    return CGAL::coplanar(p, q, r, s) && CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
+  }
+  return true; // the same triangle twice
+}
+
+// Float boxes rounded outward (a superset of the overlapping pairs; the exact tests
+// decide) identified by their triangle's address: half the memory of double boxes with
+// an explicit id, and box_self_intersection_d copies them once more.
+using TriangleBox = CGAL::Box_intersection_d::Box_with_handle_d<float, 3, const Triangle*,
+  CGAL::Box_intersection_d::ID_FROM_HANDLE>;
+
+/// The box of a triangle, false for a degenerate one (reported by the topology, not as an
+/// intersection).
+bool BoxOf(const TriangleMesh& mesh, const Triangle& tri, TriangleBox& box)
+{
+  using K = IntersectionKernel;
+  if (K::Triangle_3(KernelPoint(mesh, tri[0]), KernelPoint(mesh, tri[1]), KernelPoint(mesh, tri[2])).is_degenerate())
+  {
+    return false;
+  }
   auto below = [](double x) {
     const float f = static_cast<float>(x);
     return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
@@ -348,88 +417,39 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
     const float f = static_cast<float>(x);
     return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
   };
-  // Degenerate triangles are reported by the topology, not here: they get no box (once per
-  // triangle, not once per candidate pair).
-  LargeVector<Box> boxes;
+  float low[3], high[3];
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double a = mesh.Points[tri[0]][axis], b = mesh.Points[tri[1]][axis], c = mesh.Points[tri[2]][axis];
+    low[axis] = below(std::min({ a, b, c }));
+    high[axis] = above(std::max({ a, b, c }));
+  }
+  box = TriangleBox(low, high, &tri);
+  return true;
+}
+
+struct EnoughIntersections
+{
+};
+} // namespace
+
+std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
+{
+  LargeVector<TriangleBox> boxes;
   boxes.reserve(mesh.Triangles.size());
+  TriangleBox box;
   for (const Triangle& tri : mesh.Triangles)
   {
-    if (K::Triangle_3(point(tri[0]), point(tri[1]), point(tri[2])).is_degenerate())
+    if (BoxOf(mesh, tri, box))
     {
-      continue;
+      boxes.push_back(box);
     }
-    float low[3], high[3];
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const double a = mesh.Points[tri[0]][axis], b = mesh.Points[tri[1]][axis], c = mesh.Points[tri[2]][axis];
-      low[axis] = below(std::min({ a, b, c }));
-      high[axis] = above(std::max({ a, b, c }));
-    }
-    boxes.emplace_back(low, high, &tri);
   }
   std::size_t count = 0;
-  struct Enough
-  {
-  };
-  auto test = [&](const Box& boxA, const Box& boxB) {
-    const Triangle& a = *boxA.handle();
-    const Triangle& b = *boxB.handle();
-    int shared = 0;
-    int sharedA[3], sharedB[3];
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        if (a[i] == b[j])
-        {
-          sharedA[shared] = i;
-          sharedB[shared] = j;
-          ++shared;
-        }
-    const K::Triangle_3 ta(point(a[0]), point(a[1]), point(a[2]));
-    const K::Triangle_3 tb(point(b[0]), point(b[1]), point(b[2]));
-    bool intersects = false;
-    if (shared == 0)
+  auto test = [&](const TriangleBox& a, const TriangleBox& b) {
+    if (TrianglesIntersect(mesh, *a.handle(), *b.handle()) && ++count >= limit)
     {
-      intersects = CGAL::do_intersect(ta, tb);
-    }
-    else if (shared == 1)
-    {
-      // Only the shared vertex may be common: the edge of each opposite it must miss the other.
-      // Usually one triangle's other two vertices lie strictly on one side of the other's
-      // plane (two orientation predicates), and then they meet at that vertex only.
-      const int i = sharedA[0], j = sharedB[0];
-      const K::Point_3 &a0 = ta[i], &a1 = ta[(i + 1) % 3], &a2 = ta[(i + 2) % 3];
-      const K::Point_3 &b0 = tb[j], &b1 = tb[(j + 1) % 3], &b2 = tb[(j + 2) % 3];
-      const CGAL::Orientation b1Side = CGAL::orientation(a0, a1, a2, b1);
-      if (b1Side != CGAL::COPLANAR && b1Side == CGAL::orientation(a0, a1, a2, b2))
-      {
-        return;
-      }
-      const CGAL::Orientation a1Side = CGAL::orientation(b0, b1, b2, a1);
-      if (a1Side != CGAL::COPLANAR && a1Side == CGAL::orientation(b0, b1, b2, a2))
-      {
-        return;
-      }
-      const K::Segment_3 oppositeA(point(a[(i + 1) % 3]), point(a[(i + 2) % 3]));
-      const K::Segment_3 oppositeB(point(b[(j + 1) % 3]), point(b[(j + 2) % 3]));
-      intersects = CGAL::do_intersect(oppositeA, tb) || CGAL::do_intersect(oppositeB, ta);
-    }
-    else if (shared == 2)
-    {
-      // Sharing an edge: they overlap only if coplanar with both apexes on the same side.
-      const int apexA = 3 - sharedA[0] - sharedA[1];
-      const int apexB = 3 - sharedB[0] - sharedB[1];
-      const K::Point_3 p = point(a[sharedA[0]]), q = point(a[sharedA[1]]);
-      const K::Point_3 r = point(a[apexA]), s = point(b[apexB]);
-      intersects = CGAL::coplanar(p, q, r, s) &&
-        CGAL::coplanar_orientation(p, q, r, s) == CGAL::POSITIVE;
-    }
-    else
-    {
-      intersects = true; // the same triangle twice
-    }
-    if (intersects && ++count >= limit)
-    {
-      throw Enough{};
+      throw EnoughIntersections{};
     }
   };
   try
@@ -438,10 +458,66 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
     // boxes a range is scanned rather than split further (the default 10 is ~2x slower here).
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), test, std::ptrdiff_t(2000));
   }
-  catch (const Enough&)
+  catch (const EnoughIntersections&)
   {
   }
   return count;
+}
+
+bool PatchIntersects(const TriangleMesh& mesh, const std::vector<Triangle>& patch)
+{
+  // The patch's triangles against each other and against the mesh's near the patch.
+  std::vector<TriangleBox> patchBoxes;
+  TriangleBox box;
+  float low[3] = { std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+    std::numeric_limits<float>::infinity() };
+  float high[3] = { -low[0], -low[1], -low[2] };
+  for (const Triangle& tri : patch)
+  {
+    if (!BoxOf(mesh, tri, box))
+    {
+      return true; // a degenerate patch triangle would be a defect of its own
+    }
+    patchBoxes.push_back(box);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      low[axis] = std::min(low[axis], box.min_coord(axis));
+      high[axis] = std::max(high[axis], box.max_coord(axis));
+    }
+  }
+  std::vector<TriangleBox> near;
+  for (const Triangle& tri : mesh.Triangles)
+  {
+    if (!BoxOf(mesh, tri, box))
+    {
+      continue;
+    }
+    bool overlaps = true;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      overlaps &= box.min_coord(axis) <= high[axis] && box.max_coord(axis) >= low[axis];
+    }
+    if (overlaps)
+    {
+      near.push_back(box);
+    }
+  }
+  auto test = [&](const TriangleBox& a, const TriangleBox& b) {
+    if (TrianglesIntersect(mesh, *a.handle(), *b.handle()))
+    {
+      throw EnoughIntersections{};
+    }
+  };
+  try
+  {
+    CGAL::box_self_intersection_d(patchBoxes.begin(), patchBoxes.end(), test);
+    CGAL::box_intersection_d(patchBoxes.begin(), patchBoxes.end(), near.begin(), near.end(), test);
+  }
+  catch (const EnoughIntersections&)
+  {
+    return true;
+  }
+  return false;
 }
 } // namespace faithful
 

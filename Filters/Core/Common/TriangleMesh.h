@@ -200,4 +200,8 @@ PointList<3> VertexNormals(const TriangleMesh& mesh);
 /// Number of pairs of triangles that intersect other than along their shared vertices or
 /// edge (exact predicates); stops counting at `limit`.
 std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit = 1);
+
+/// Whether a patch (triangles over the mesh's points, not yet in it) meets itself or the
+/// mesh anywhere but at shared vertices and edges (exact predicates).
+bool PatchIntersects(const TriangleMesh& mesh, const std::vector<Triangle>& patch);
 } // namespace faithful

@@ -439,7 +439,8 @@ void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samp
   {
     const std::size_t filled =
       FillSmallHoles(surface, parameters.MaxHoleEdges, parameters.MaxHoleDiameter * unit, [&](const std::vector<Triangle>& patch) {
-        return SamplesUnderPatch(surface.Points, patch, samples, *sampleTree, neighbours, fraction);
+        return SamplesUnderPatch(surface.Points, patch, samples, *sampleTree, neighbours, fraction) &&
+          !PatchIntersects(surface, patch);
       });
     result.Cocone.HolesFilled += filled;
     const std::size_t removed = makeManifold();

@@ -58,9 +58,10 @@ struct SurfaceReconstructionParameters
   /// then not a closed manifold (a sample too sparse for the walk: the bunny at 1e4
   /// samples) is made an oriented 2-manifold with boundary (MakeManifold) and each hole of
   /// at most MaxHoleEdges edges and MaxHoleDiameter feature sizes across is closed
-  /// (FillSmallHoles) when its patch is supported. A hole the walk left where the surface
-  /// was sampled is; the rim of an open sample and a loop around a handle (its patch
-  /// crosses the handle's inside) are not, and stay open.
+  /// (FillSmallHoles) when its patch is supported and crosses neither itself nor the mesh
+  /// (PatchIntersects). A hole the walk left where the surface was sampled is supported;
+  /// the rim of an open sample and a loop around a handle (its patch crosses the handle's
+  /// inside) are not, and stay open.
   bool RepairSurface = true;
   std::size_t MaxHoleEdges = 64;
   double MaxHoleDiameter = 6.0;
