@@ -523,6 +523,43 @@ bool PatchIntersects(const TriangleMesh& mesh, const std::vector<Triangle>& patc
 
 namespace faithful
 {
+std::size_t RemoveTriangles(std::vector<Triangle>& triangles, const std::vector<char>& remove)
+{
+  std::size_t kept = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    if (!remove[t])
+    {
+      triangles[kept++] = triangles[t];
+    }
+  }
+  const std::size_t removed = triangles.size() - kept;
+  triangles.resize(kept);
+  return removed;
+}
+
+std::vector<std::uint32_t> KeepUsedVertices(TriangleMesh& mesh)
+{
+  std::vector<std::uint32_t> remap(mesh.Points.size(), ~std::uint32_t(0));
+  std::vector<std::uint32_t> formerIndex;
+  PointList<3> points;
+  for (Triangle& t : mesh.Triangles)
+  {
+    for (std::uint32_t& v : t)
+    {
+      if (remap[v] == ~std::uint32_t(0))
+      {
+        remap[v] = static_cast<std::uint32_t>(points.size());
+        points.push_back(mesh.Points[v]);
+        formerIndex.push_back(v);
+      }
+      v = remap[v];
+    }
+  }
+  mesh.Points = std::move(points);
+  return formerIndex;
+}
+
 std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf, std::size_t smallestOpenComponent)
 {
   PointList<3>& points = mesh.Points;
@@ -533,17 +570,6 @@ std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf,
     const Vec3 n = AreaVector(points, t);
     const double length = n.norm();
     return length > 0.0 ? Vec3(n / length) : Vec3(Vec3::Zero());
-  };
-  auto compact = [&](const std::vector<char>& remove) {
-    std::size_t kept = 0;
-    for (std::size_t t = 0; t < triangles.size(); ++t)
-    {
-      if (!remove[t])
-      {
-        triangles[kept++] = triangles[t];
-      }
-    }
-    triangles.resize(kept);
   };
   std::vector<char> remove;
   // Each round removes a triangle or splits a vertex; the second round finds no fan left
@@ -651,7 +677,7 @@ std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf,
       }
       continue;
     }
-    compact(remove);
+    RemoveTriangles(triangles, remove);
   }
   // Pieces the removals cut off: open components of fewer than smallestOpenComponent
   // triangles (a closed one is kept, however small).
@@ -684,7 +710,7 @@ std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf,
       const std::uint32_t root = sets.Find(t);
       remove[t] = componentOpen[root] && size[root] < smallestOpenComponent;
     }
-    compact(remove);
+    RemoveTriangles(triangles, remove);
   }
   return before - triangles.size();
 }

@@ -173,6 +173,15 @@ MeshTopology AnalyzeTopology(const std::vector<Triangle>& triangles);
 /// orientable (it is then left partly flipped).
 bool OrientConsistently(std::vector<Triangle>& triangles, std::vector<std::uint32_t>& component);
 
+/// Removes the triangles t with remove[t] != 0, keeping the order of the others; returns
+/// how many were removed.
+std::size_t RemoveTriangles(std::vector<Triangle>& triangles, const std::vector<char>& remove);
+
+/// Drops the points no triangle uses and renumbers the triangles, points in the order the
+/// triangles first use them. Returns, for each remaining point, its former index (for the
+/// caller's per-point data).
+std::vector<std::uint32_t> KeepUsedVertices(TriangleMesh& mesh);
+
 /// Makes an oriented 2-manifold, possibly with boundary: at an edge of three or more
 /// triangles, or of two that traverse it the same way, all triangles but the pair that
 /// traverses it both ways and bends least there are removed (failing one, all but the

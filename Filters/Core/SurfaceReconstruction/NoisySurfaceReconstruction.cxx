@@ -397,21 +397,11 @@ void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samp
   const std::size_t neighbours = parameters.HoleSupportNeighbours;
   const double fraction = parameters.HoleSupportFraction;
   TriangleMesh& surface = result.Surface;
-  const std::size_t before = surface.Triangles.size();
   std::vector<char> unsupported(surface.Triangles.size(), 0);
   ParallelFor(surface.Triangles.size(), [&](std::size_t t) {
     unsupported[t] = !SamplesUnderPatch(surface.Points, { surface.Triangles[t] }, samples, *sampleTree, neighbours, fraction);
   }, nullptr, 0.0, 1.0, parameters.Estimation.Threads);
-  std::size_t kept = 0;
-  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
-  {
-    if (!unsupported[t])
-    {
-      surface.Triangles[kept++] = surface.Triangles[t];
-    }
-  }
-  surface.Triangles.resize(kept);
-  result.Cocone.RemovedUnsupported = before - surface.Triangles.size();
+  result.Cocone.RemovedUnsupported = RemoveTriangles(surface.Triangles, unsupported);
   if (result.Cocone.RemovedUnsupported == 0 && IsClosed(result))
   {
     return;
@@ -451,23 +441,11 @@ void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samp
     }
   }
   result.Cocone.OrientationConflicts = 0; // none is left: such edges were removed
-  std::vector<std::uint32_t> remap(surface.Points.size(), ~std::uint32_t(0));
-  PointList<3> points;
   std::vector<std::uint32_t> centers;
-  for (Triangle& t : surface.Triangles)
+  for (const std::uint32_t v : KeepUsedVertices(surface))
   {
-    for (std::uint32_t& v : t)
-    {
-      if (remap[v] == ~std::uint32_t(0))
-      {
-        remap[v] = static_cast<std::uint32_t>(points.size());
-        points.push_back(surface.Points[v]);
-        centers.push_back(result.SurfaceCenter[v]);
-      }
-      v = remap[v];
-    }
+    centers.push_back(result.SurfaceCenter[v]);
   }
-  surface.Points = std::move(points);
   result.SurfaceCenter = std::move(centers);
   result.SurfaceNormals = VertexNormals(surface);
   result.Topology = AnalyzeTopology(surface.Triangles);
@@ -571,21 +549,11 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
   }
 
   // Keep the vertices the triangles use; orient each estimated normal like the mesh.
-  std::vector<std::uint32_t> remap(points.size(), ~std::uint32_t(0));
-  for (const Triangle& t : triangles)
+  result.Surface.Points = std::move(points);
+  result.Surface.Triangles = std::move(triangles);
+  for (const std::uint32_t v : KeepUsedVertices(result.Surface))
   {
-    Triangle out;
-    for (int k = 0; k < 3; ++k)
-    {
-      if (remap[t[k]] == ~std::uint32_t(0))
-      {
-        remap[t[k]] = static_cast<std::uint32_t>(result.Surface.Points.size());
-        result.Surface.Points.push_back(points[t[k]]);
-        result.SurfaceCenter.push_back(centerOf[t[k]]);
-      }
-      out[k] = remap[t[k]];
-    }
-    result.Surface.Triangles.push_back(out);
+    result.SurfaceCenter.push_back(centerOf[v]);
   }
   // Point normals of the output are the mesh's (area-weighted): the thesis's normal
   // convergence is that of the triangles, and on thin features they are measurably better
