@@ -40,7 +40,11 @@ namespace
 /// calipers); the hull into `hull`.
 Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>& hull)
 {
-  thread_local std::vector<Kernel::Point_2> input;
+  struct Buffers
+  {
+    std::vector<Kernel::Point_2> Input;
+  };
+  std::vector<Kernel::Point_2>& input = ThreadLocal<Buffers>().Input;
   input.clear();
   hull.clear();
   for (const Vec2& p : candidates)
@@ -74,6 +78,7 @@ Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>
   slab.Width = std::sqrt(CGAL::squared_distance(lines[1].point(0), lines[0]));
   return slab;
 }
+
 } // namespace
 
 template <>
@@ -92,11 +97,20 @@ Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, doub
   // whole estimate): 2 024 M with the whole hull always; with the cone 1 713 M at 0.1 rad,
   // 1 583 M at 0.03, 1 500 M at 0.01, 1 578 M at 0.003 (more calls fall back).
   constexpr double coneHalfAngle = 0.01;
-  thread_local PointList<2> candidates;
-  thread_local std::vector<Kernel::Point_2> hull;
-  thread_local PointList<2> seeds; // the previous call's hull
-  thread_local Vec2 previousNormal = Vec2::Zero();
-  thread_local const NeighbourhoodIndex<2>* previousIndex = nullptr;
+  struct Buffers
+  {
+    PointList<2> Candidates;
+    std::vector<Kernel::Point_2> Hull;
+    PointList<2> Seeds; // the previous call's hull
+    Vec2 PreviousNormal = Vec2::Zero();
+    const NeighbourhoodIndex<2>* PreviousIndex = nullptr;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  PointList<2>& candidates = buffers.Candidates;
+  std::vector<Kernel::Point_2>& hull = buffers.Hull;
+  PointList<2>& seeds = buffers.Seeds;
+  Vec2& previousNormal = buffers.PreviousNormal;
+  const NeighbourhoodIndex<2>*& previousIndex = buffers.PreviousIndex;
   auto remember = [&](const Slab<2>& slab) {
     seeds.clear();
     for (const auto& p : hull)
@@ -136,19 +150,26 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   const double maxTilt = parameters.MaxTilt;
   auto direction = [&](double theta) { return Vec2(std::cos(theta) * n + std::sin(theta) * t); };
   // The samples that can bound any tilted rectangle, once, in the frame (N_s, T_s).
-  thread_local PointList<2> candidates;
-  thread_local PointList<2> frame;
+  struct Buffers
+  {
+    PointList<2> Candidates, Frame, Unsorted;
+    std::vector<std::uint32_t> BucketOf, BucketBegin, Fill;
+    std::vector<double> BucketLowA, BucketHighA;
+  };
+  Buffers& w = ThreadLocal<Buffers>();
+  PointList<2>& candidates = w.Candidates;
+  PointList<2>& frame = w.Frame;
   index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates);
   // In buckets of their normal coordinate a (x in the frame), lowest first. A sample in
   // the slab tilted by theta projects on its direction within (a -+ half |sin theta|) /
   // cos theta, so the scans for the highest and the lowest projection stop at the first
   // bucket that cannot improve them: the extent is the full scan's, to the bit.
-  thread_local PointList<2> unsorted;
-  thread_local std::vector<std::uint32_t> bucketOf;
-  thread_local std::vector<std::uint32_t> bucketBegin;
-  thread_local std::vector<std::uint32_t> fill;
-  thread_local std::vector<double> bucketLowA;
-  thread_local std::vector<double> bucketHighA;
+  PointList<2>& unsorted = w.Unsorted;
+  std::vector<std::uint32_t>& bucketOf = w.BucketOf;
+  std::vector<std::uint32_t>& bucketBegin = w.BucketBegin;
+  std::vector<std::uint32_t>& fill = w.Fill;
+  std::vector<double>& bucketLowA = w.BucketLowA;
+  std::vector<double>& bucketHighA = w.BucketHighA;
   double aLow = std::numeric_limits<double>::infinity();
   double aHigh = -aLow;
   unsorted.clear();

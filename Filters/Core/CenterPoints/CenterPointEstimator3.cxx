@@ -47,7 +47,11 @@ struct NeighbourhoodIndex<3>
   /// The samples within radius of center, as offsets from center.
   void Ball(const Vec3& center, double radius, PointList<3>& offsets) const
   {
-    thread_local std::vector<std::uint32_t> ids;
+    struct Buffers
+    {
+      std::vector<std::uint32_t> Ids;
+    };
+    std::vector<std::uint32_t>& ids = ThreadLocal<Buffers>().Ids;
     this->Tree.WithinRadius(center, radius, ids);
     offsets.clear();
     offsets.reserve(ids.size());
@@ -208,8 +212,14 @@ Vec2 MinimiseOverTilts(double limit, int rings, int halvings, F&& f, double& bes
 template <>
 Slab<3> DiskSlab<3>(const NeighbourhoodIndex<3>& index, const Vec3& center, double radius)
 {
-  thread_local PointList<3> offsets;
-  thread_local std::vector<double> along;
+  struct Buffers
+  {
+    PointList<3> Offsets;
+    std::vector<double> Along;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  PointList<3>& offsets = buffers.Offsets;
+  std::vector<double>& along = buffers.Along;
   index.Ball(center, radius, offsets);
   Slab<3> slab;
   if (offsets.size() < 3)
@@ -267,9 +277,15 @@ void RefineNeighbourhood<3>(const NeighbourhoodIndex<3>& index, const Vec3& s,
   const double radius = point.CoarseRadius * unit;
   const double maxTilt = std::clamp(parameters.MaxTilt, 0.0, 1.5);
   const Vec3 n = point.Normal;
-  thread_local PointList<3> offsets;
-  thread_local PointList<3> candidates;
-  thread_local std::vector<double> along;
+  struct Buffers
+  {
+    PointList<3> Offsets, Candidates;
+    std::vector<double> Along;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  PointList<3>& offsets = buffers.Offsets;
+  PointList<3>& candidates = buffers.Candidates;
+  std::vector<double>& along = buffers.Along;
   index.Ball(s, radius, offsets);
   // Only samples within tube + radius * sin(MaxTilt) of the untilted axis can enter a
   // tilted tube.

@@ -11,6 +11,7 @@
 #include "CenterPoints/CenterPointEstimator.h"
 #include "Common/KdTree.h"
 #include "Common/Parallel.h"
+#include "Common/ThreadLocal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,15 +76,26 @@ struct SparseSample
 template <int D>
 double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, const Vec<D>& q, std::size_t k)
 {
-  thread_local std::vector<std::uint32_t> ids;
-  thread_local std::vector<double> squaredDistances;
-  // The previous query of this thread, usually a Morton neighbour: its k nearest samples
-  // lie within its radius plus the distance between the two, so gathering there finds at
-  // least k and the k-th is exact. Any other hint only fails the count and is ignored.
-  thread_local const KdTree<D>* hintTree = nullptr;
-  thread_local Vec<D> hintPoint;
-  thread_local double hintRadius = 0.0;
-  thread_local std::size_t hintK = 0;
+  // The previous query of this thread (Hint*), usually a Morton neighbour: its k nearest
+  // samples lie within its radius plus the distance between the two, so gathering there
+  // finds at least k and the k-th is exact. Any other hint only fails the count and is
+  // ignored.
+  struct Buffers
+  {
+    std::vector<std::uint32_t> Ids;
+    std::vector<double> SquaredDistances;
+    const KdTree<D>* HintTree = nullptr;
+    Vec<D> HintPoint = Vec<D>::Zero();
+    double HintRadius = 0.0;
+    std::size_t HintK = 0;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  std::vector<std::uint32_t>& ids = buffers.Ids;
+  std::vector<double>& squaredDistances = buffers.SquaredDistances;
+  const KdTree<D>*& hintTree = buffers.HintTree;
+  Vec<D>& hintPoint = buffers.HintPoint;
+  double& hintRadius = buffers.HintRadius;
+  std::size_t& hintK = buffers.HintK;
   auto remember = [&](double radius) {
     hintTree = &tree;
     hintPoint = q;

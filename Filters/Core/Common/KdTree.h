@@ -4,6 +4,7 @@
 #pragma once
 
 #include "Common/Geometry.h"
+#include "Common/ThreadLocal.h"
 
 #include <nanoflann.hpp>
 
@@ -51,7 +52,11 @@ public:
   /// Squared distances of the points within distance r of q, in no particular order.
   void SquaredDistancesWithin(const Vec<D>& q, double r, std::vector<double>& squaredDistances) const
   {
-    thread_local std::vector<std::pair<std::uint32_t, double>> matches;
+    struct Buffers
+    {
+      std::vector<std::pair<std::uint32_t, double>> Matches;
+    };
+    std::vector<std::pair<std::uint32_t, double>>& matches = ThreadLocal<Buffers>().Matches;
     matches.clear();
     this->Index.radiusSearch(q.data(), r * r * (1.0 + 1e-12), matches, nanoflann::SearchParams(32, 0.f, false));
     squaredDistances.clear();

@@ -3,6 +3,7 @@
 
 #include "Common/KdTree.h"
 #include "Common/Parallel.h"
+#include "Common/ThreadLocal.h"
 
 #include <Eigen/Dense>
 
@@ -38,16 +39,18 @@ struct HeightFit
 HeightFit FitHeight(const PointList<3>& samples, const KdTree<3>& tree, const Vec3& c, const Vec3& n, double tube,
   double maxMove, const SampleFitParameters& parameters)
 {
-  // Scratch per thread, bound once (each thread_local access in a shared library is a
-  // call to __tls_get_addr).
-  thread_local std::vector<std::uint32_t> idStorage;
-  thread_local std::vector<double> squaredStorage;
-  thread_local std::vector<Neighbour> aroundStorage;
-  thread_local std::vector<double> residualStorage;
-  std::vector<std::uint32_t>& ids = idStorage;
-  std::vector<double>& squared = squaredStorage;
-  std::vector<Neighbour>& around = aroundStorage;
-  std::vector<double>& residuals = residualStorage;
+  struct Buffers
+  {
+    std::vector<std::uint32_t> Ids;
+    std::vector<double> Squared;
+    std::vector<Neighbour> Around;
+    std::vector<double> Residuals;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  std::vector<std::uint32_t>& ids = buffers.Ids;
+  std::vector<double>& squared = buffers.Squared;
+  std::vector<Neighbour>& around = buffers.Around;
+  std::vector<double>& residuals = buffers.Residuals;
   tree.WithinRadius(c, parameters.NeighbourhoodScale * tube, ids);
   if (ids.size() < parameters.MinimumNeighbours)
   {

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Per-thread scratch buffers of the hot per-sample routines.
+#pragma once
+
+namespace faithful
+{
+/// The calling thread's own T (a per-function buffer type: each caller declares its own
+/// struct, so no two share one). Out of line on purpose: in a shared library GCC
+/// recomputes the address of a thread_local at every use (a call to __tls_get_addr), also
+/// through a local reference and inside loops; a reference returned by a call is a plain
+/// pointer. Measured: 6% of the curve estimate's instructions, 15% of the surface one's.
+template <class T>
+[[gnu::noinline]] T& ThreadLocal()
+{
+  thread_local T instance;
+  return instance;
+}
+} // namespace faithful
