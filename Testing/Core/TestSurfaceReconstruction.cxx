@@ -554,6 +554,12 @@ TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
   EXPECT_GT(result.Cocone.RemovedUnsupported, 0u);
   EXPECT_EQ(capTriangles(result.Surface), 0u);
   ASSERT_FALSE(result.Warnings.empty());
+  // The warning counts the output's boundary (after the fit's subdivision, which splits
+  // boundary edges too).
+  const std::string counted = "(" + std::to_string(result.Topology.BoundaryEdges) + " boundary edges";
+  EXPECT_TRUE(std::any_of(result.Warnings.begin(), result.Warnings.end(),
+    [&](const std::string& w) { return w.find(counted) != std::string::npos; }))
+    << result.Warnings.back();
 }
 
 TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)

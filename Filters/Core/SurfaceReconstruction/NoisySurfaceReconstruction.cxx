@@ -648,6 +648,8 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   if (fit && !result.Surface.Triangles.empty())
   {
+    // The subdivision splits boundary edges too: the warning must count the output's.
+    const std::string openBefore = OpenSurfaceWarning(result);
     std::vector<FitVertex> vertices;
     for (const std::uint32_t i : result.SurfaceCenter)
     {
@@ -676,6 +678,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       }
     }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);
+    std::replace(result.Warnings.begin(), result.Warnings.end(), openBefore, OpenSurfaceWarning(result));
   }
   if (outerProgress && !outerProgress(1.0))
   {
