@@ -161,3 +161,35 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
     }
   }
 }
+
+TEST(HullTree2, SquaredDistancesWithinAreTheScansAndTheirKthIsExact)
+{
+  const PointList<2> points = BandAndScatter(20000, 2000, 5);
+  const HullTree2 tree(points);
+  std::mt19937 random(6);
+  std::uniform_real_distribution<double> angle(0.0, 3.14159265358979323846);
+  std::vector<double> found;
+  for (int query = 0; query < 20; ++query)
+  {
+    const Vec2 c = Direction(angle(random));
+    const double r = 0.005 + 0.01 * query; // from a few leaves to many whole nodes
+    tree.SquaredDistancesWithin(c, r, found);
+    std::vector<double> scanned;
+    for (const Vec2& p : points)
+    {
+      if ((p - c).squaredNorm() <= r * r)
+      {
+        scanned.push_back((p - c).squaredNorm());
+      }
+    }
+    std::sort(found.begin(), found.end());
+    std::sort(scanned.begin(), scanned.end());
+    // The closed disk with the query's 1e-12 slack: at most boundary ties differ.
+    ASSERT_GE(found.size(), scanned.size()) << query;
+    ASSERT_LE(found.size(), scanned.size() + 2) << query;
+    for (std::size_t i = 0; i < scanned.size(); ++i)
+    {
+      ASSERT_EQ(found[i], scanned[i]) << query << " " << i; // the same bits: any k-th is exact
+    }
+  }
+}

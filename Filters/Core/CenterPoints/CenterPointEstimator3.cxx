@@ -65,6 +65,13 @@ struct NeighbourhoodIndex<3>
   double Trim;
 };
 
+template <>
+void SquaredDistancesWithin<3>(const KdTree<3>& tree, const NeighbourhoodIndex<3>&, const Vec3& q, double radius,
+  std::vector<double>& squaredDistances)
+{
+  tree.SquaredDistancesWithin(q, radius, squaredDistances);
+}
+
 namespace
 {
 struct Extent

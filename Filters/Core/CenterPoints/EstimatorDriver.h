@@ -40,6 +40,12 @@ struct NeighbourhoodIndex;
 template <int D>
 double InitialRadius(double nearestRadius, const CenterPointParameters& parameters);
 
+/// Squared distances from q of the samples within radius of q, in no particular order,
+/// through whichever of the two structures answers faster.
+template <int D>
+void SquaredDistancesWithin(const KdTree<D>& tree, const NeighbourhoodIndex<D>& index, const Vec<D>& q,
+  double radius, std::vector<double>& squaredDistances);
+
 /// Thinnest slab holding the samples within `radius` of `center` (input units).
 template <int D>
 Slab<D> DiskSlab(const NeighbourhoodIndex<D>& index, const Vec<D>& center, double radius);
@@ -74,7 +80,8 @@ struct SparseSample
 /// radius is guessed from the (k / stride)-th neighbour in the sparse sample, all
 /// samples within 1.5 times that are gathered, and the k-th distance is selected.
 template <int D>
-double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, const Vec<D>& q, std::size_t k)
+double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& index, const SparseSample<D>& sparse,
+  const Vec<D>& q, std::size_t k)
 {
   // The previous query of this thread (Hint*), usually a Morton neighbour: its k nearest
   // samples lie within its radius plus the distance between the two, so gathering there
@@ -106,7 +113,7 @@ double KthNearestDistance(const KdTree<D>& tree, const SparseSample<D>& sparse, 
   // The k-th distance among the samples within radius, when there are k of them (then it
   // is the exact k-th nearest); negative otherwise.
   auto kthWithin = [&](double radius) {
-    tree.SquaredDistancesWithin(q, radius, squaredDistances);
+    SquaredDistancesWithin<D>(tree, index, q, radius, squaredDistances);
     if (squaredDistances.size() < k)
     {
       return -1.0;
@@ -191,7 +198,7 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
   const double unit = parameters.FeatureSize;
   const Vec<D>& origin = samples[s];
 
-  const double nearest = KthNearestDistance(tree, sparse, origin, initialCount) / unit;
+  const double nearest = KthNearestDistance(tree, index, sparse, origin, initialCount) / unit;
   point.InitialRadius = InitialRadius<D>(nearest, parameters);
 
   // Coincident samples give a zero k-nearest radius; the disk must still grow.
