@@ -4,9 +4,9 @@
 #include "Common/HullTree2.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/convex_hull_2.h>
 #include <CGAL/min_quadrilateral_2.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
@@ -44,6 +44,46 @@ void SquaredDistancesWithin<2>(const KdTree<2>&, const NeighbourhoodIndex<2>& in
 
 namespace
 {
+/// The convex hull of `points` (reordered), counterclockwise from the lexicographically
+/// smallest point, without collinear points: what CGAL::convex_hull_2 returns, by
+/// Andrew's monotone chain with CGAL's exact orientation predicate. CGAL's Akl–Toussaint
+/// allocates its regions on every call (~19 000 instructions per hull of ~100 points).
+void MonotoneChainHull(std::vector<Kernel::Point_2>& points, std::vector<Kernel::Point_2>& hull)
+{
+  hull.clear();
+  std::sort(points.begin(), points.end(), [](const Kernel::Point_2& a, const Kernel::Point_2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3)
+  {
+    hull.assign(points.begin(), points.end());
+    return;
+  }
+  const auto orientation = Kernel().orientation_2_object();
+  auto turnsLeft = [&](const Kernel::Point_2& p) {
+    return orientation(hull[hull.size() - 2], hull.back(), p) == CGAL::LEFT_TURN;
+  };
+  for (const Kernel::Point_2& p : points) // the lower chain, left to right
+  {
+    while (hull.size() >= 2 && !turnsLeft(p))
+    {
+      hull.pop_back();
+    }
+    hull.push_back(p);
+  }
+  const std::size_t lower = hull.size();
+  for (auto p = points.rbegin() + 1; p != points.rend(); ++p) // the upper chain, back
+  {
+    while (hull.size() > lower && !turnsLeft(*p))
+    {
+      hull.pop_back();
+    }
+    hull.push_back(*p);
+  }
+  hull.pop_back(); // the first point, reached again
+}
+
 /// Minimum-width strip of the hull of `candidates` (CGAL, exact predicates: rotating
 /// calipers); the hull into `hull`.
 Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>& hull)
@@ -59,7 +99,7 @@ Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>
   {
     input.emplace_back(p.x(), p.y());
   }
-  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
+  MonotoneChainHull(input, hull);
   Slab<2> slab;
   if (hull.size() < 2)
   {
