@@ -135,7 +135,10 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
     const double r = 0.15;
     const double half = 0.02;
     const double maxTilt = 0.3;
-    tree.TiltedSlabCandidates(c, r, n, half, maxTilt, candidates);
+    std::uint32_t loose = 0;
+    std::uint32_t inside = 0;
+    tree.TiltedSlabCandidates(c, r, n, half, maxTilt, candidates, loose, inside);
+    ASSERT_LE(loose, candidates.size());
     for (int k = 0; k <= 12; ++k)
     {
       const double tilt = maxTilt * (k / 6.0 - 1.0);
@@ -158,6 +161,12 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
       EXPECT_EQ(Highest(found, c, d), Highest(truth, c, d)) << query << " " << k;
       EXPECT_EQ(Highest(found, c, -d), Highest(truth, c, -d)) << query << " " << k;
       EXPECT_EQ(tree.SlabCount(c, r, d, half), truth.size()) << query << " " << k;
+      std::uint32_t count = inside; // the nodes inside every tilted slab, and the loose points
+      for (std::uint32_t i = 0; i < loose; ++i)
+      {
+        count += std::abs((candidates[i] - c).dot(t)) <= half ? 1u : 0u;
+      }
+      EXPECT_EQ(count, truth.size()) << query << " " << k;
     }
   }
 }

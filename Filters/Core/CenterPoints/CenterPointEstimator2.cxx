@@ -207,7 +207,9 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   Buffers& w = ThreadLocal<Buffers>();
   PointList<2>& candidates = w.Candidates;
   PointList<2>& frame = w.Frame;
-  index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates);
+  std::uint32_t loose = 0;
+  std::uint32_t inside = 0;
+  index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates, loose, inside);
   // In buckets of their normal coordinate a (x in the frame), lowest first. A sample in
   // the slab tilted by theta projects on its direction within (a -+ half |sin theta|) /
   // cos theta, so the scans for the highest and the lowest projection stop at the first
@@ -359,7 +361,15 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   point.Normal = axis;
   point.Width = width;
   point.Height = height(best) / unit;
-  point.RefinedCount = index.SlabCount(s, radius, axis, half);
+  // The samples of the final rectangle: those of the nodes inside every tilted slab, and
+  // the loose candidates inside this one (the test of SlabCount, which no longer walks).
+  const Vec2 across(-axis.y(), axis.x());
+  std::uint32_t count = inside;
+  for (std::uint32_t i = 0; i < loose; ++i)
+  {
+    count += std::abs((candidates[i] - s).dot(across)) <= half ? 1u : 0u;
+  }
+  point.RefinedCount = count;
   point.Center = best.Empty() ? Vec2::Zero() : Vec2(axis * (0.5 * (best.Low + best.High) / unit));
 }
 } // namespace detail

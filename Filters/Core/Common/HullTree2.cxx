@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Common/HullTree2.h"
+#include "Common/ThreadLocal.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/convex_hull_2.h>
@@ -242,10 +243,18 @@ void HullTree2::DiskConeCandidates(
     offer);
 }
 
-void HullTree2::TiltedSlabCandidates(
-  const Vec2& c, double r, const Vec2& n, double half, double maxTilt, PointList<2>& out) const
+void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
+  PointList<2>& out, std::uint32_t& loose, std::uint32_t& inside) const
 {
   out.clear();
+  inside = 0;
+  // The hull vertices of the inside nodes, appended after the loose points.
+  struct Buffers
+  {
+    PointList<2> Hulls;
+  };
+  PointList<2>& hulls = ThreadLocal<Buffers>().Hulls;
+  hulls.clear();
   // With a = <q - c, n>, b = <q - c, t0>: q is in the slab tilted by theta iff
   // |b cos(theta) - a sin(theta)| <= half, so it is in some slab only if
   // |b| cos(maxTilt) - |a| sin(maxTilt) <= half, and in all of them if
@@ -272,9 +281,12 @@ void HullTree2::TiltedSlabCandidates(
     [&](const Vec2& q) { return std::abs(q.dot(t0)) * cosMax - std::abs(q.dot(n)) * sinMax <= half; },
     [&](const Node& node) {
       // Every point of the node is in every tilted slab: its extremes are hull vertices.
-      out.insert(out.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+      hulls.insert(hulls.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+      inside += node.End - node.Begin;
     },
     [&](const Vec2& p) { out.push_back(p); });
+  loose = static_cast<std::uint32_t>(out.size());
+  out.insert(out.end(), hulls.begin(), hulls.end());
 }
 
 void HullTree2::SquaredDistancesWithin(const Vec2& c, double r, std::vector<double>& out) const

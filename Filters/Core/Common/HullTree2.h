@@ -50,8 +50,11 @@ public:
   /// maxTilt of n: the hull vertices of nodes inside disk(c, r) and inside all those
   /// slabs, and the points of the other nodes that lie in the disk and in some slab.
   /// Scanning them gives the exact extent for every such direction.
+  /// The points of the other nodes come first in `out`, `loose` of them; `inside` is the
+  /// number of points in the nodes inside all the slabs: the count of any one such slab is
+  /// inside plus its loose points (what SlabCount returns, without a second walk).
   void TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
-    PointList<2>& out) const;
+    PointList<2>& out, std::uint32_t& loose, std::uint32_t& inside) const;
 
   /// Squared distances to c of the points within distance r of c, in no particular order
   /// (those of a node inside the disk without a test each).
