@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -268,8 +269,14 @@ struct CenterPointEstimator<D>::Structures
   Structures(const PointList<D>& samples, const CenterPointParameters& parameters)
     : Samples(samples)
     , Parameters(parameters)
+    // The two structures are independent (the 3-D index only keeps a reference to the
+    // tree): the index is built on a second thread while this one builds the tree. At 1e6
+    // curve samples each takes ~0.5 s, before the parallel loop.
+    , IndexBuild(std::async(parameters.Threads == 1 || samples.size() < 100000 ? std::launch::deferred : std::launch::async,
+        [this, &samples, &parameters] { return std::make_unique<detail::NeighbourhoodIndex<D>>(samples, this->Tree, parameters); }))
     , Tree(samples)
-    , Index(samples, Tree, parameters)
+    , IndexStorage(IndexBuild.get())
+    , Index(*IndexStorage)
     , InitialCount(std::min(samples.size(), InitialNeighbourCount(samples.size(), D, parameters.Omega)))
     // About 16 sparse neighbours per guess.
     , Sparse(samples, InitialCount / 16)
@@ -277,8 +284,10 @@ struct CenterPointEstimator<D>::Structures
   }
   const PointList<D>& Samples;
   CenterPointParameters Parameters;
+  std::future<std::unique_ptr<detail::NeighbourhoodIndex<D>>> IndexBuild;
   KdTree<D> Tree;
-  detail::NeighbourhoodIndex<D> Index;
+  std::unique_ptr<detail::NeighbourhoodIndex<D>> IndexStorage;
+  const detail::NeighbourhoodIndex<D>& Index;
   std::size_t InitialCount;
   detail::SparseSample<D> Sparse;
 };
