@@ -4,6 +4,7 @@
 #include "Common/HullTree2.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
 #include <CGAL/min_quadrilateral_2.h>
 
 #include <algorithm>
@@ -46,8 +47,9 @@ namespace
 {
 /// The convex hull of `points` (reordered), counterclockwise from the lexicographically
 /// smallest point, without collinear points: what CGAL::convex_hull_2 returns, by
-/// Andrew's monotone chain with CGAL's exact orientation predicate. CGAL's Akl–Toussaint
-/// allocates its regions on every call (~19 000 instructions per hull of ~100 points).
+/// Andrew's monotone chain with CGAL's exact orientation predicate. For a few points:
+/// CGAL's Akl–Toussaint allocates its regions on every call (~19 000 instructions per hull
+/// of ~100 points).
 void MonotoneChainHull(std::vector<Kernel::Point_2>& points, std::vector<Kernel::Point_2>& hull)
 {
   hull.clear();
@@ -99,7 +101,17 @@ Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>
   {
     input.emplace_back(p.x(), p.y());
   }
-  MonotoneChainHull(input, hull);
+  if (input.size() <= 128)
+  {
+    MonotoneChainHull(input, hull);
+  }
+  else
+  {
+    // Akl–Toussaint first drops the points inside the quadrilateral of the extremes: on
+    // the large candidate sets of a disk that falls back to its whole hull, less work than
+    // sorting them all (measured: the chain alone +2.7% instructions at noise 0.02).
+    CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
+  }
   Slab<2> slab;
   if (hull.size() < 2)
   {
