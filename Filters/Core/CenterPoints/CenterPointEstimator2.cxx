@@ -152,11 +152,15 @@ Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, doub
   // strip's normal are taken, without those other points exceed (the ends of the disk,
   // most of the candidates). Where the strip of these lies in the cone it is the strip
   // of all (a subset is nowhere wider, and along the cone it is as wide): exact, the same
-  // hull edge and antipodal vertex; otherwise the whole hull is taken.
+  // hull edge and antipodal vertex; otherwise a wider cone is tried, then the whole hull.
   // Measured (callgrind, 5 000 of 1e6 ellipse samples at noise 0.005, instructions of the
   // whole estimate): 2 024 M with the whole hull always; with the cone 1 713 M at 0.1 rad,
-  // 1 583 M at 0.03, 1 500 M at 0.01, 1 578 M at 0.003 (more calls fall back).
+  // 1 583 M at 0.03, 1 500 M at 0.01, 1 578 M at 0.003 (more calls fall back). The wider
+  // cone is for the growth steps of a coarse disk that does not meet Rho (its strip turns
+  // from one radius to the next): at noise 0.02 (2 000 of 1e6 samples) 1 989 M without it,
+  // 1 640 M with 0.05 rad, 1 651 M with 0.1, 1 742 M with 0.3; no change at 0.005.
   constexpr double coneHalfAngle = 0.01;
+  constexpr double wideConeHalfAngle = 0.05;
   struct Buffers
   {
     PointList<2> Candidates;
@@ -183,11 +187,14 @@ Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, doub
   };
   if (previousIndex == &index && previousNormal.squaredNorm() > 0.5)
   {
-    index.DiskConeCandidates(center, radius, previousNormal, coneHalfAngle, seeds, candidates);
-    const Slab<2> slab = StripOfHull(candidates, hull);
-    if (slab.Valid && hull.size() > 2 && std::abs(slab.Normal.dot(previousNormal)) >= std::cos(coneHalfAngle))
+    for (const double cone : { coneHalfAngle, wideConeHalfAngle })
     {
-      return remember(slab);
+      index.DiskConeCandidates(center, radius, previousNormal, cone, seeds, candidates);
+      const Slab<2> slab = StripOfHull(candidates, hull);
+      if (slab.Valid && hull.size() > 2 && std::abs(slab.Normal.dot(previousNormal)) >= std::cos(cone))
+      {
+        return remember(slab);
+      }
     }
   }
   index.DiskHullCandidates(center, radius, candidates);
