@@ -35,14 +35,6 @@ struct NeighbourhoodIndex<2> : HullTree2
   }
 };
 
-template <>
-void SquaredDistancesWithin<2>(const KdTree<2>&, const NeighbourhoodIndex<2>& index, const Vec2& q, double radius,
-  std::vector<double>& squaredDistances)
-{
-  // The hull tree: a node inside the disk gives its points without a test each.
-  index.SquaredDistancesWithin(q, radius, squaredDistances);
-}
-
 namespace
 {
 /// The convex hull of `points` (reordered), counterclockwise from the lexicographically

@@ -60,17 +60,14 @@ struct NeighbourhoodIndex<3>
       offsets.push_back(this->Samples[i] - center);
     }
   }
+  void SquaredDistancesWithin(const Vec3& q, double radius, std::vector<double>& squaredDistances) const
+  {
+    this->Tree.SquaredDistancesWithin(q, radius, squaredDistances);
+  }
   const PointList<3>& Samples;
   const KdTree<3>& Tree; ///< the driver's, over the same samples
   double Trim;
 };
-
-template <>
-void SquaredDistancesWithin<3>(const KdTree<3>& tree, const NeighbourhoodIndex<3>&, const Vec3& q, double radius,
-  std::vector<double>& squaredDistances)
-{
-  tree.SquaredDistancesWithin(q, radius, squaredDistances);
-}
 
 namespace
 {

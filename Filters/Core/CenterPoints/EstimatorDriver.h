@@ -33,19 +33,14 @@ struct Slab
   bool Valid = false; // false when the points do not span a line (all coincide)
 };
 
-/// The dimension's search structure over the samples (2D: HullTree2).
+/// The dimension's search structure over the samples (2D: HullTree2), which also answers
+/// SquaredDistancesWithin(q, r, out) for the k-th nearest radius.
 template <int D>
 struct NeighbourhoodIndex;
 
 /// Radius of initial(s) from the k-nearest radius, both in feature-size units.
 template <int D>
 double InitialRadius(double nearestRadius, const CenterPointParameters& parameters);
-
-/// Squared distances from q of the samples within radius of q, in no particular order,
-/// through whichever of the two structures answers faster.
-template <int D>
-void SquaredDistancesWithin(const KdTree<D>& tree, const NeighbourhoodIndex<D>& index, const Vec<D>& q,
-  double radius, std::vector<double>& squaredDistances);
 
 /// Thinnest slab holding the samples within `radius` of `center` (input units).
 template <int D>
@@ -114,7 +109,7 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
   // The k-th distance among the samples within radius, when there are k of them (then it
   // is the exact k-th nearest); negative otherwise.
   auto kthWithin = [&](double radius) {
-    SquaredDistancesWithin<D>(tree, index, q, radius, squaredDistances);
+    index.SquaredDistancesWithin(q, radius, squaredDistances);
     if (squaredDistances.size() < k)
     {
       return -1.0;
