@@ -485,19 +485,18 @@ bool PatchIntersects(const TriangleMesh& mesh, const std::vector<Triangle>& patc
       high[axis] = std::max(high[axis], box.max_coord(axis));
     }
   }
+  // Only the mesh's triangles whose bounds meet the patch's get a box (and the exact
+  // degeneracy test that goes with it): a patch is small, the mesh is not.
   std::vector<TriangleBox> near;
   for (const Triangle& tri : mesh.Triangles)
   {
-    if (!BoxOf(mesh, tri, box))
-    {
-      continue;
-    }
     bool overlaps = true;
-    for (int axis = 0; axis < 3; ++axis)
+    for (int axis = 0; axis < 3 && overlaps; ++axis)
     {
-      overlaps &= box.min_coord(axis) <= high[axis] && box.max_coord(axis) >= low[axis];
+      const double a = mesh.Points[tri[0]][axis], b = mesh.Points[tri[1]][axis], c = mesh.Points[tri[2]][axis];
+      overlaps = std::min({ a, b, c }) <= high[axis] && std::max({ a, b, c }) >= low[axis];
     }
-    if (overlaps)
+    if (overlaps && BoxOf(mesh, tri, box))
     {
       near.push_back(box);
     }

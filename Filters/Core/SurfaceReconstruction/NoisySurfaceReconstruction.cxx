@@ -4,6 +4,7 @@
 #include "CenterPoints/Pruning.h"
 #include "Common/KdTree.h"
 #include "Common/Parallel.h"
+#include "Common/ThreadLocal.h"
 
 #include <algorithm>
 #include <cmath>
@@ -337,8 +338,15 @@ std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result)
 bool SamplesUnderPatch(const PointList<3>& points, const std::vector<Triangle>& patch, const PointList<3>& samples,
   const KdTree<3>& sampleTree, std::size_t neighbours, double fraction)
 {
-  std::vector<std::uint32_t> ids;
-  std::vector<double> squaredDistances;
+  // Called once per triangle of the output, on every thread.
+  struct Buffers
+  {
+    std::vector<std::uint32_t> Ids;
+    std::vector<double> SquaredDistances;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  std::vector<std::uint32_t>& ids = buffers.Ids;
+  std::vector<double>& squaredDistances = buffers.SquaredDistances;
   std::size_t near = 0;
   std::size_t total = 0;
   bool everywhere = true;
