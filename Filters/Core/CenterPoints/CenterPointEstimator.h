@@ -79,6 +79,25 @@ struct CenterPoint
   std::uint32_t RefinedCount = 0;
 };
 
+/// initial(s) and coarse(s) of one sample, in feature-size units: what refined(s) starts
+/// from. Computing these for every sample and refined(s) only where it is needed is what
+/// the curve pipeline's lazy pruning does (CurveReconstructionParameters).
+template <int D>
+struct CoarseNeighbourhood
+{
+  double InitialRadius = 0.0;
+  /// Radius of coarse(s), and the width and unit normal of its thinnest slab.
+  double Radius = 0.0;
+  double SlabWidth = 0.0;
+  Vec<D> Normal = Vec<D>::Zero();
+  /// Width of refined(s), known from the two radii (curves: the pruning key; zero when
+  /// every sample in reach coincides with s).
+  double RefinedWidth = 0.0;
+  bool Converged = false;
+  /// False when every sample in reach coincides with s: no slab, the centre is s.
+  bool Valid = false;
+};
+
 /// The search structures over a sample set, built once, for estimating the centre points
 /// of any subset of the samples (the surface pipeline estimates only the samples that
 /// pruning reaches). Estimate() is parallel; the object is not copied.
@@ -95,6 +114,20 @@ public:
   std::vector<CenterPoint<D>> Estimate(const std::vector<std::uint32_t>& ids,
     const ProgressCallback& progress = nullptr, double progressBegin = 0.0,
     double progressEnd = 1.0) const;
+
+  /// The first two neighbourhoods only, of samples[ids[k]] into result[k]. Throws Aborted.
+  std::vector<CoarseNeighbourhood<D>> EstimateCoarse(const std::vector<std::uint32_t>& ids,
+    const ProgressCallback& progress = nullptr, double progressBegin = 0.0,
+    double progressEnd = 1.0) const;
+
+  /// refined(s) of samples[ids[k]] from coarse[k] (EstimateCoarse of that sample): what
+  /// Estimate returns, bit for bit. Throws Aborted.
+  std::vector<CenterPoint<D>> Refine(const std::vector<std::uint32_t>& ids,
+    const std::vector<CoarseNeighbourhood<D>>& coarse, const ProgressCallback& progress = nullptr,
+    double progressBegin = 0.0, double progressEnd = 1.0) const;
+
+  /// The length unit of the parameters (FeatureSize).
+  double Unit() const;
 
   /// The k-d tree over the samples (not for an estimator of no samples).
   const KdTree<D>& SampleTree() const;

@@ -27,6 +27,13 @@ double InitialRadius<2>(double nearestRadius, const CenterPointParameters&)
 }
 
 template <>
+double RefinedWidth<2>(double initialRadius, double coarseRadius)
+{
+  // candidate(s, theta) has width min(sqrt(radius(initial)), radius(coarse)/3).
+  return std::min(std::sqrt(initialRadius), coarseRadius / 3.0);
+}
+
+template <>
 struct NeighbourhoodIndex<2> : HullTree2
 {
   NeighbourhoodIndex(const PointList<2>& samples, const KdTree<2>&, const CenterPointParameters&)
@@ -197,11 +204,11 @@ template <>
 void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   const CenterPointParameters& parameters, CenterPoint<2>& point)
 {
-  // candidate(s, theta): the slab through s of width min(sqrt(radius(initial)),
-  // radius(coarse)/3) whose direction makes angle theta with the strip normal N_s;
-  // rectangle(s, theta) bounds the samples in candidate ∩ coarse along that direction.
+  // candidate(s, theta): the slab through s of width point.Width (RefinedWidth) whose
+  // direction makes angle theta with the strip normal N_s; rectangle(s, theta) bounds the
+  // samples in candidate ∩ coarse along that direction.
   const double unit = parameters.FeatureSize;
-  const double width = std::min(std::sqrt(point.InitialRadius), point.CoarseRadius / 3.0);
+  const double width = point.Width;
   const double half = 0.5 * width * unit;
   const double radius = point.CoarseRadius * unit;
   const Vec2 n = point.Normal;
@@ -370,7 +377,6 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   }
   const Vec2 axis = direction(bestTheta);
   point.Normal = axis;
-  point.Width = width;
   point.Height = height(best) / unit;
   // The samples of the final rectangle: those of the nodes inside every tilted slab, and
   // the loose candidates inside this one (the test of SlabCount, which no longer walks).

@@ -269,6 +269,14 @@ Slab<3> DiskSlab<3>(const NeighbourhoodIndex<3>& index, const Vec3& center, doub
 }
 
 template <>
+double RefinedWidth<3>(double initialRadius, double)
+{
+  // The tube of the refined cylinders has radius r_p / 4 (RefineNeighbourhood<3> stores it
+  // as Width).
+  return 0.25 * initialRadius;
+}
+
+template <>
 void RefineNeighbourhood<3>(const NeighbourhoodIndex<3>& index, const Vec3& s,
   const CenterPointParameters& parameters, CenterPoint<3>& point)
 {

@@ -4,6 +4,7 @@
 // (CenterPointEstimator2.cxx, ...), which provide the geometry that differs with D:
 //   NeighbourhoodIndex<D>   search structure over the samples (2D: HullTree2, 3D: k-d tree);
 //   InitialRadius<D>        radius of initial(s) from the k-nearest radius;
+//   RefinedWidth<D>         width of refined(s) from the radii of initial(s) and coarse(s);
 //   DiskSlab<D>             thinnest slab holding the samples in a disk (ball);
 //   RefineNeighbourhood<D>  refined(s) and its centre.
 #pragma once
@@ -42,13 +43,17 @@ struct NeighbourhoodIndex;
 template <int D>
 double InitialRadius(double nearestRadius, const CenterPointParameters& parameters);
 
+/// Width of refined(s) (feature-size units) from initial(s) and coarse(s).
+template <int D>
+double RefinedWidth(double initialRadius, double coarseRadius);
+
 /// Thinnest slab holding the samples within `radius` of `center` (input units).
 template <int D>
 Slab<D> DiskSlab(const NeighbourhoodIndex<D>& index, const Vec<D>& center, double radius);
 
-/// refined(s) from coarse(s): on entry `point` holds InitialRadius, CoarseRadius and the
-/// slab Normal in feature-size units; on return Center (relative to s), Normal, Width,
-/// Height, RefinedCount, still in feature-size units.
+/// refined(s) from coarse(s): on entry `point` holds InitialRadius, CoarseRadius, the slab
+/// Normal and Width (RefinedWidth) in feature-size units; on return Center (relative to
+/// s), Normal, Height, RefinedCount (3-D also Width), still in feature-size units.
 template <int D>
 void RefineNeighbourhood(const NeighbourhoodIndex<D>& index, const Vec<D>& s,
   const CenterPointParameters& parameters, CenterPoint<D>& point);
@@ -184,27 +189,25 @@ std::vector<std::uint32_t> MortonOrder(const PointList<D>& samples, const std::v
   return order;
 }
 
-/// Coarse neighbourhood of section 3.1 / 5.1, then refined(s); `point` receives the
-/// result in feature-size units relative to s.
+/// initial(s) and coarse(s) of section 3.1 / 5.1, in feature-size units.
 template <int D>
-void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const NeighbourhoodIndex<D>& index,
-  const PointList<D>& samples, std::size_t s, std::size_t initialCount,
-  const CenterPointParameters& parameters, CenterPoint<D>& point)
+CoarseNeighbourhood<D> CoarseOne(const KdTree<D>& tree, const SparseSample<D>& sparse,
+  const NeighbourhoodIndex<D>& index, const PointList<D>& samples, std::size_t s, std::size_t initialCount,
+  const CenterPointParameters& parameters)
 {
   const double unit = parameters.FeatureSize;
   const Vec<D>& origin = samples[s];
-
+  CoarseNeighbourhood<D> coarse;
   const double nearest = KthNearestDistance(tree, index, sparse, origin, initialCount) / unit;
-  point.InitialRadius = InitialRadius<D>(nearest, parameters);
+  coarse.InitialRadius = InitialRadius<D>(nearest, parameters);
 
   // Coincident samples give a zero k-nearest radius; the disk must still grow.
   constexpr double smallestRadius = 1e-9;
-  double radius = std::max({ point.InitialRadius, nearest, smallestRadius });
+  double radius = std::max({ coarse.InitialRadius, nearest, smallestRadius });
   const double maxRadius = std::max(parameters.MaxCoarseRadius, radius);
   double bestRatio = -1.0;
   double bestRadius = radius;
   Slab<D> bestSlab;
-  point.CoarseConverged = false;
   int stale = 0;
   // Growth by CoarseGrowth from smallestRadius reaches any MaxCoarseRadius in far fewer
   // steps than this; the bound only guards against a non-terminating loop.
@@ -225,7 +228,7 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
       }
       if (ratio >= parameters.Rho)
       {
-        point.CoarseConverged = true;
+        coarse.Converged = true;
         break;
       }
       // Past its peak the ratio falls like 1/radius (the curve bends out of the strip):
@@ -241,19 +244,47 @@ void EstimateOne(const KdTree<D>& tree, const SparseSample<D>& sparse, const Nei
     }
     radius = std::min(radius * parameters.CoarseGrowth, maxRadius);
   }
-  point.CoarseRadius = bestRadius;
-  point.CoarseWidth = bestSlab.Width;
-  point.Normal = bestSlab.Normal;
-  if (!bestSlab.Valid)
+  coarse.Radius = bestRadius;
+  coarse.SlabWidth = bestSlab.Width;
+  coarse.Normal = bestSlab.Normal;
+  coarse.Valid = bestSlab.Valid;
+  coarse.RefinedWidth = coarse.Valid ? RefinedWidth<D>(coarse.InitialRadius, coarse.Radius) : 0.0;
+  return coarse;
+}
+
+/// refined(s) from coarse(s); `point` receives the result in feature-size units relative
+/// to s.
+template <int D>
+void RefineOne(const NeighbourhoodIndex<D>& index, const PointList<D>& samples, std::size_t s,
+  const CenterPointParameters& parameters, const CoarseNeighbourhood<D>& coarse, CenterPoint<D>& point)
+{
+  point.InitialRadius = coarse.InitialRadius;
+  point.CoarseRadius = coarse.Radius;
+  point.CoarseWidth = coarse.SlabWidth;
+  point.Normal = coarse.Normal;
+  point.CoarseConverged = coarse.Converged;
+  point.Width = coarse.RefinedWidth;
+  if (!coarse.Valid)
   {
     // Every sample in reach coincides with s: the centre is s, no direction is known.
     point.Center = Vec<D>::Zero();
-    point.Width = 0.0;
     point.Height = 0.0;
     point.RefinedCount = 0;
     return;
   }
-  RefineNeighbourhood<D>(index, origin, parameters, point);
+  RefineNeighbourhood<D>(index, samples[s], parameters, point);
+}
+
+/// A centre point from feature-size units relative to its sample to input units.
+template <int D>
+void ToInputUnits(const Vec<D>& sample, double unit, CenterPoint<D>& point)
+{
+  point.Center = sample + unit * point.Center;
+  point.InitialRadius *= unit;
+  point.CoarseRadius *= unit;
+  point.CoarseWidth *= unit;
+  point.Width *= unit;
+  point.Height *= unit;
 }
 
 } // namespace detail
@@ -322,18 +353,65 @@ std::vector<CenterPoint<D>> CenterPointEstimator<D>::Estimate(const std::vector<
       const std::size_t k = order[j];
       const std::size_t s = ids[k];
       CenterPoint<D>& point = result[k];
-      detail::EstimateOne<D>(data.Tree, data.Sparse, data.Index, data.Samples, s, data.InitialCount,
-        data.Parameters, point);
-      // Back to input units.
-      point.Center = data.Samples[s] + unit * point.Center;
-      point.InitialRadius *= unit;
-      point.CoarseRadius *= unit;
-      point.CoarseWidth *= unit;
-      point.Width *= unit;
-      point.Height *= unit;
+      detail::RefineOne<D>(data.Index, data.Samples, s, data.Parameters,
+        detail::CoarseOne<D>(data.Tree, data.Sparse, data.Index, data.Samples, s, data.InitialCount, data.Parameters),
+        point);
+      detail::ToInputUnits<D>(data.Samples[s], unit, point);
     },
     progress, progressBegin, progressEnd, data.Parameters.Threads);
   return result;
+}
+
+template <int D>
+std::vector<CoarseNeighbourhood<D>> CenterPointEstimator<D>::EstimateCoarse(const std::vector<std::uint32_t>& ids,
+  const ProgressCallback& progress, double progressBegin, double progressEnd) const
+{
+  std::vector<CoarseNeighbourhood<D>> result(ids.size());
+  if (!this->Data || ids.empty())
+  {
+    return result;
+  }
+  const Structures& data = *this->Data;
+  const std::vector<std::uint32_t> order = detail::MortonOrder(data.Samples, ids);
+  ParallelFor(
+    ids.size(),
+    [&](std::size_t j) {
+      const std::size_t k = order[j];
+      result[k] = detail::CoarseOne<D>(
+        data.Tree, data.Sparse, data.Index, data.Samples, ids[k], data.InitialCount, data.Parameters);
+    },
+    progress, progressBegin, progressEnd, data.Parameters.Threads);
+  return result;
+}
+
+template <int D>
+std::vector<CenterPoint<D>> CenterPointEstimator<D>::Refine(const std::vector<std::uint32_t>& ids,
+  const std::vector<CoarseNeighbourhood<D>>& coarse, const ProgressCallback& progress, double progressBegin,
+  double progressEnd) const
+{
+  std::vector<CenterPoint<D>> result(ids.size());
+  if (!this->Data || ids.empty())
+  {
+    return result;
+  }
+  const Structures& data = *this->Data;
+  const double unit = data.Parameters.FeatureSize;
+  const std::vector<std::uint32_t> order = detail::MortonOrder(data.Samples, ids);
+  ParallelFor(
+    ids.size(),
+    [&](std::size_t j) {
+      const std::size_t k = order[j];
+      detail::RefineOne<D>(data.Index, data.Samples, ids[k], data.Parameters, coarse[k], result[k]);
+      detail::ToInputUnits<D>(data.Samples[ids[k]], unit, result[k]);
+    },
+    progress, progressBegin, progressEnd, data.Parameters.Threads);
+  return result;
+}
+
+template <int D>
+double CenterPointEstimator<D>::Unit() const
+{
+  return this->Data ? this->Data->Parameters.FeatureSize : 0.0;
 }
 
 template <int D>
