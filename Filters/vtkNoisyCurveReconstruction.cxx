@@ -36,8 +36,8 @@ using faithful::vtk::NamedArray;
 
 /// Polylines through centre points: a new point per distinct centre used.
 void WriteCurves(const std::vector<faithful::Polyline>& curves,
-  const std::vector<faithful::CenterPoint<2>>& centers, const faithful::PlaneFrame& frame,
-  const std::vector<unsigned char>& selected, vtkPolyData* output)
+  const std::vector<faithful::CenterPoint<2>>& centers, const std::vector<std::uint32_t>& centerSample,
+  const faithful::PlaneFrame& frame, const std::vector<unsigned char>& selected, vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -54,7 +54,7 @@ void WriteCurves(const std::vector<faithful::Polyline>& curves,
     {
       const faithful::Vec3 p = frame.FromPlane(centers[id].Center);
       points->InsertNextPoint(p.data());
-      sampleIds->InsertNextValue(id);
+      sampleIds->InsertNextValue(centerSample[id]);
       selectedArray->InsertNextValue(selected[id]);
     }
     const vtkIdType count = static_cast<vtkIdType>(line.Ids.size());
@@ -176,6 +176,7 @@ int vtkNoisyCurveReconstruction::RequestData(
   parameters.Estimation.MaxCoarseRadius = this->MaxCoarseRadius;
   parameters.Estimation.MaxTilt = vtkMath::RadiansFromDegrees(this->MaxTiltAngle);
   parameters.Estimation.Threads = static_cast<unsigned>(this->NumberOfThreads);
+  parameters.EstimateAllCenters = this->EstimateAllCenters;
   parameters.PruningExponent = this->PruningExponent;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
 
@@ -199,37 +200,46 @@ int vtkNoisyCurveReconstruction::RequestData(
   }
   this->UsedFeatureSize = result.FeatureSize;
 
-  // Centre points.
-  std::vector<unsigned char> selected(n, 0);
+  // Centre points: of every sample, or (EstimateAllCenters off) of those refined.
+  const vtkIdType m = static_cast<vtkIdType>(result.Centers.size());
+  std::vector<unsigned char> selected(m, 0);
   for (const std::uint32_t s : result.Pruning.Selected)
   {
     selected[s] = 1;
   }
-  std::vector<int> curveOf(n, -1);
-  for (std::size_t c = 0; c < result.DensifiedCurves.size(); ++c)
+  std::vector<int> curveOf(m, -1);
+  const bool densified = !result.DensifiedCurves.empty() || result.Curves.empty();
+  for (const std::vector<faithful::Polyline>* curves : { &result.DensifiedCurves, &result.Curves })
   {
-    for (const std::uint32_t id : result.DensifiedCurves[c].Ids)
+    for (std::size_t c = 0; c < curves->size(); ++c)
     {
-      curveOf[id] = static_cast<int>(c);
+      for (const std::uint32_t id : (*curves)[c].Ids)
+      {
+        curveOf[id] = static_cast<int>(c);
+      }
+    }
+    if (densified)
+    {
+      break;
     }
   }
   {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(n);
-    auto width = NamedArray<vtkDoubleArray>("Width", 1, n);
-    auto height = NamedArray<vtkDoubleArray>("Height", 1, n);
-    auto initialRadius = NamedArray<vtkDoubleArray>("InitialRadius", 1, n);
-    auto coarseRadius = NamedArray<vtkDoubleArray>("CoarseRadius", 1, n);
-    auto coarseWidth = NamedArray<vtkDoubleArray>("CoarseWidth", 1, n);
-    auto normals = NamedArray<vtkDoubleArray>("Normals", 3, n);
-    auto tangents = NamedArray<vtkDoubleArray>("Tangent", 3, n);
-    auto selectedArray = NamedArray<vtkUnsignedCharArray>("Selected", 1, n);
-    auto converged = NamedArray<vtkUnsignedCharArray>("CoarseConverged", 1, n);
-    auto sampleIds = NamedArray<vtkIdTypeArray>("SourceSampleId", 1, n);
-    auto curveIds = NamedArray<vtkIntArray>("CurveId", 1, n);
+    points->SetNumberOfPoints(m);
+    auto width = NamedArray<vtkDoubleArray>("Width", 1, m);
+    auto height = NamedArray<vtkDoubleArray>("Height", 1, m);
+    auto initialRadius = NamedArray<vtkDoubleArray>("InitialRadius", 1, m);
+    auto coarseRadius = NamedArray<vtkDoubleArray>("CoarseRadius", 1, m);
+    auto coarseWidth = NamedArray<vtkDoubleArray>("CoarseWidth", 1, m);
+    auto normals = NamedArray<vtkDoubleArray>("Normals", 3, m);
+    auto tangents = NamedArray<vtkDoubleArray>("Tangent", 3, m);
+    auto selectedArray = NamedArray<vtkUnsignedCharArray>("Selected", 1, m);
+    auto converged = NamedArray<vtkUnsignedCharArray>("CoarseConverged", 1, m);
+    auto sampleIds = NamedArray<vtkIdTypeArray>("SourceSampleId", 1, m);
+    auto curveIds = NamedArray<vtkIntArray>("CurveId", 1, m);
     vtkNew<vtkCellArray> verts;
-    for (vtkIdType i = 0; i < n; ++i)
+    for (vtkIdType i = 0; i < m; ++i)
     {
       const faithful::CenterPoint<2>& c = result.Centers[i];
       const faithful::Vec3 p = frame.FromPlane(c.Center);
@@ -245,7 +255,7 @@ int vtkNoisyCurveReconstruction::RequestData(
       tangents->SetTuple(i, tangent.data());
       selectedArray->SetValue(i, selected[i]);
       converged->SetValue(i, c.CoarseConverged ? 1 : 0);
-      sampleIds->SetValue(i, i);
+      sampleIds->SetValue(i, result.CenterSample[i]);
       curveIds->SetValue(i, curveOf[i]);
       verts->InsertNextCell(1, &i);
     }
@@ -259,8 +269,8 @@ int vtkNoisyCurveReconstruction::RequestData(
     }
     pd->SetNormals(normals);
   }
-  WriteCurves(result.Curves, result.Centers, frame, selected, curvesOutput);
-  WriteCurves(result.DensifiedCurves, result.Centers, frame, selected, denseOutput);
+  WriteCurves(result.Curves, result.Centers, result.CenterSample, frame, selected, curvesOutput);
+  WriteCurves(result.DensifiedCurves, result.Centers, result.CenterSample, frame, selected, denseOutput);
   for (vtkPolyData* output : { curvesOutput, denseOutput })
   {
     AddFieldValue(output, "FeatureSize", result.FeatureSize);
@@ -294,6 +304,7 @@ void vtkNoisyCurveReconstruction::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PruningExponent: " << this->PruningExponent << "\n";
   os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
   os << indent << "PlanarityTolerance: " << this->PlanarityTolerance << "\n";
+  os << indent << "EstimateAllCenters: " << this->EstimateAllCenters << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";
 }

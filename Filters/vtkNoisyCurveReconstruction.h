@@ -22,6 +22,10 @@
  * CoarseConverged, SourceSampleId, CurveId.
  * Output port 2: the densified curves: the same polylines with every unselected centre
  * point inserted along the edge its sample belongs to (same topology).
+ *
+ * EstimateAllCenters off skips refined(s) wherever the pruning does not need it: port 0
+ * is the same, bit for bit, in about a third of the time; port 1 then holds only the
+ * refined centres and port 2 is empty.
  */
 #ifndef vtkNoisyCurveReconstruction_h
 #define vtkNoisyCurveReconstruction_h
@@ -107,6 +111,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * On (default, the thesis): the centre point of every sample (port 1) and the
+   * densified curves (port 2). Off: refined(s) only for the selected samples and for
+   * those whose centre may lie on either side of a selected centre's pruning circle (a
+   * bound from coarse(s) decides the others): the same curves on port 0, bit for bit,
+   * about 3x faster (README); port 1 holds the refined centres only, port 2 is empty.
+   */
+  vtkSetMacro(EstimateAllCenters, bool);
+  vtkGetMacro(EstimateAllCenters, bool);
+  vtkBooleanMacro(EstimateAllCenters, bool);
+  ///@}
+
+  ///@{
   /** Threads for the per-sample estimation (0 = all cores). Default 0. */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
@@ -134,6 +151,7 @@ protected:
   double PruningExponent = 1.0 / 3.0;
   int FeatureSizeIterations = 3;
   double PlanarityTolerance = 1e-6;
+  bool EstimateAllCenters = true;
   int NumberOfThreads = 0;
   double UsedFeatureSize = 0.0;
 

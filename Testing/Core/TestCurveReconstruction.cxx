@@ -132,3 +132,62 @@ TEST(CurveReconstruction, FeatureSizeEstimateIsNearTheTruth)
   EXPECT_GT(estimate, 0.4);
   EXPECT_LT(estimate, 2.5);
 }
+
+// EstimateAllCenters off refines only the centres the pruning needs: the selection, the
+// curves and every refined centre must be those of the full estimate, bit for bit, with
+// far fewer centres refined.
+TEST(CurveReconstruction, LazyPruningSelectsTheSameCentresBitForBit)
+{
+  const CurveSet truth = ThreeCurves();
+  const struct
+  {
+    double Delta;
+    std::size_t N;
+    unsigned Seed;
+    double FeatureSize; // 0: estimated (its pilots run the lazy pruning too)
+  } cases[] = { { 0.005, 20000, 1, 0.0 }, { 0.001, 20000, 2, 1.0 }, { 0.02, 20000, 3, 0.0 }, { 0.05, 10000, 4, 1.0 } };
+  for (const auto& c : cases)
+  {
+    const PointList<2> samples = truth.Sample(c.N, c.Delta, c.Seed);
+    CurveReconstructionParameters all;
+    all.Estimation.FeatureSize = c.FeatureSize;
+    CurveReconstructionParameters lazy = all;
+    lazy.EstimateAllCenters = false;
+    const CurveReconstructionResult a = ReconstructCurves(samples, all);
+    const CurveReconstructionResult b = ReconstructCurves(samples, lazy);
+    const std::string what = "delta " + std::to_string(c.Delta);
+    ASSERT_EQ(a.FeatureSize, b.FeatureSize) << what;
+    EXPECT_EQ(a.NotConverged, b.NotConverged) << what;
+    ASSERT_EQ(a.Centers.size(), samples.size()) << what;
+    EXPECT_LT(b.Centers.size(), samples.size() / 4) << what << ": the lazy pruning refined most samples";
+    EXPECT_TRUE(b.DensifiedCurves.empty()) << what;
+    EXPECT_EQ(a.SampleOwner, b.SampleOwner) << what << ": a sample's pruning circle differs";
+    ASSERT_EQ(a.Pruning.Selected.size(), b.Pruning.Selected.size()) << what;
+    for (std::size_t k = 0; k < b.Pruning.Selected.size(); ++k)
+    {
+      EXPECT_EQ(b.CenterSample[b.Pruning.Selected[k]], a.Pruning.Selected[k]) << what << " selection " << k;
+    }
+    ASSERT_EQ(a.Curves.size(), b.Curves.size()) << what;
+    for (std::size_t l = 0; l < a.Curves.size(); ++l)
+    {
+      ASSERT_EQ(a.Curves[l].Ids.size(), b.Curves[l].Ids.size()) << what;
+      EXPECT_EQ(a.Curves[l].Closed, b.Curves[l].Closed) << what;
+      for (std::size_t k = 0; k < a.Curves[l].Ids.size(); ++k)
+      {
+        EXPECT_EQ(b.CenterSample[b.Curves[l].Ids[k]], a.Curves[l].Ids[k]) << what;
+      }
+    }
+    for (std::size_t k = 0; k < b.Centers.size(); ++k)
+    {
+      const std::uint32_t s = b.CenterSample[k];
+      ASSERT_TRUE(k == 0 || s > b.CenterSample[k - 1]) << what << ": centres not by sample id";
+      const CenterPoint<2>& p = a.Centers[s];
+      const CenterPoint<2>& q = b.Centers[k];
+      EXPECT_TRUE(p.Center == q.Center && p.Normal == q.Normal && p.Width == q.Width && p.Height == q.Height &&
+        p.CoarseRadius == q.CoarseRadius && p.RefinedCount == q.RefinedCount)
+        << what << ": centre of sample " << s << " differs";
+      ASSERT_LT(b.Pruning.Owner[k], b.Centers.size()) << what;
+      EXPECT_EQ(b.CenterSample[b.Pruning.Owner[k]], a.Pruning.Owner[s]) << what << ": owner of sample " << s;
+    }
+  }
+}

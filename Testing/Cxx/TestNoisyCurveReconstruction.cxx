@@ -74,6 +74,42 @@ int TestNoisyCurveReconstruction(int, char*[])
     centerTolerance.Value = 1e-5;
     failures += faithful_test::CompareWithBaseline(centers, "NoisyCurves_ThreeCurves_Centers", centerTolerance);
     failures += faithful_test::CompareWithBaseline(dense, "NoisyCurves_ThreeCurves_Densified");
+
+    // EstimateAllCenters off: the same curves against the same baseline, fewer centres
+    // (each with its own sample id and a selected flag), no densified output.
+    vtkNew<vtkNoisyCurveReconstruction> lazy;
+    lazy->SetInputData(input);
+    lazy->EstimateAllCentersOff();
+    lazy->Update();
+    failures += faithful_test::CompareWithBaseline(lazy->GetOutput(0), "NoisyCurves_ThreeCurves_Curves");
+    vtkPolyData* refined = lazy->GetOutput(1);
+    failures += !Check(refined->GetNumberOfPoints() > 0 && refined->GetNumberOfPoints() < input->GetNumberOfPoints() / 2,
+      "without EstimateAllCenters fewer than half the samples are refined");
+    failures += !Check(lazy->GetOutput(2)->GetNumberOfPoints() == 0, "without EstimateAllCenters no densified output");
+    vtkDataArray* ids = refined->GetPointData()->GetArray("SourceSampleId");
+    vtkDataArray* allIds = centers->GetPointData()->GetArray("SourceSampleId");
+    vtkDataArray* flags = refined->GetPointData()->GetArray("Selected");
+    vtkDataArray* allFlags = centers->GetPointData()->GetArray("Selected");
+    bool sameCentres = ids && flags && allIds && allFlags;
+    vtkIdType selectedCount = 0;
+    for (vtkIdType i = 0; sameCentres && i < refined->GetNumberOfPoints(); ++i)
+    {
+      const auto sample = static_cast<vtkIdType>(ids->GetTuple1(i));
+      double p[3], q[3];
+      refined->GetPoint(i, p);
+      centers->GetPoint(sample, q);
+      sameCentres = allIds->GetTuple1(sample) == sample && p[0] == q[0] && p[1] == q[1] && p[2] == q[2] &&
+        flags->GetTuple1(i) == allFlags->GetTuple1(sample);
+      selectedCount += flags->GetTuple1(i) == 1 ? 1 : 0;
+    }
+    failures += !Check(sameCentres, "without EstimateAllCenters each refined centre is the full run's");
+    vtkIdType allSelected = 0;
+    for (vtkIdType i = 0; allFlags && i < allFlags->GetNumberOfTuples(); ++i)
+    {
+      allSelected += allFlags->GetTuple1(i) == 1 ? 1 : 0;
+    }
+    failures += !Check(selectedCount > 0 && selectedCount == allSelected,
+      "without EstimateAllCenters every selected centre is among the refined ones");
   }
   {
     // A real 2%-noise silhouette with 170 samples: far below the n the thesis needs, so

@@ -181,6 +181,25 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="EstimateAllCenters"
+                         command="SetEstimateAllCenters"
+                         label="Estimate All Centers"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation
+            short_help="A centre point for every sample (the thesis)."
+            long_help="On: the centre point of every sample (Centers output) and the densified curves. Off: only the centres the pruning needs; the same curves, faster.">
+          On (default): every sample's centre point is estimated (the Centers output) and
+          the densified curves are made. Off: refined(s) is computed only for the selected
+          samples and for those whose centre may lie on either side of a selected
+          centre's pruning circle; the Curves output is the same, bit for bit, about three
+          times faster; Centers holds only the refined centres and the densified output
+          is empty.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="NumberOfThreads"
                          command="SetNumberOfThreads"
                          label="Number Of Threads"

@@ -49,6 +49,13 @@ HullTree2::HullTree2(const PointList<2>& points, std::uint32_t leafSize)
   {
     this->Build(0, static_cast<std::uint32_t>(points.size()));
   }
+  // The points again in tree order: a leaf's points are contiguous (a full run at 1e6
+  // samples otherwise misses the cache on most points it reads).
+  this->Sorted.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    this->Sorted[i] = points[this->Order[i]];
+  }
 }
 
 std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
@@ -142,7 +149,7 @@ void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& co
     {
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
       {
-        const Vec2& p = this->Points[this->Order[i]];
+        const Vec2& p = this->Sorted[i];
         const Vec2 q = p - c;
         if (q.squaredNorm() <= r2 && contains(q))
         {
@@ -297,7 +304,7 @@ void HullTree2::SquaredDistancesWithin(const Vec2& c, double r, std::vector<doub
     [&](const Node& node) {
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
       {
-        out.push_back((this->Points[this->Order[i]] - c).squaredNorm());
+        out.push_back((this->Sorted[i] - c).squaredNorm());
       }
     },
     [&](const Vec2& p) { out.push_back((p - c).squaredNorm()); });

@@ -85,6 +85,7 @@ private:
   const PointList<2>& Points;
   std::uint32_t LeafSize;
   std::vector<std::uint32_t> Order;
+  PointList<2> Sorted; // Points[Order[i]]
   std::vector<Node> Nodes;
   PointList<2> Hulls;
 };

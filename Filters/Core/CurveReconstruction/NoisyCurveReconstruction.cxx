@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 
 namespace faithful
 {
@@ -111,18 +112,16 @@ std::vector<Polyline> Densify(const std::vector<CenterPoint<2>>& centers,
   return dense;
 }
 
-CurveReconstructionResult ReconstructAtUnit(const PointList<2>& samples,
-  const CurveReconstructionParameters& parameters, double unit, const ProgressCallback& progress,
-  double progressBegin, double progressEnd)
+/// The thesis's order: the centre of every sample, then pruning.
+void EstimateAllAndPrune(const PointList<2>& samples, const CurveReconstructionParameters& parameters,
+  const CenterPointParameters& estimation, const ProgressCallback& progress, double progressBegin,
+  double progressEnd, CurveReconstructionResult& result)
 {
-  CurveReconstructionResult result;
-  result.FeatureSize = unit;
-  CenterPointParameters estimation = parameters.Estimation;
-  estimation.FeatureSize = unit;
-  const double progressMid = progressBegin + 0.9 * (progressEnd - progressBegin);
-  result.Centers = EstimateCenterPoints<2>(samples, estimation, progress, progressBegin, progressMid);
-
+  const double unit = estimation.FeatureSize;
+  result.Centers = EstimateCenterPoints<2>(samples, estimation, progress, progressBegin, progressEnd);
   const std::size_t n = result.Centers.size();
+  result.CenterSample.resize(n);
+  std::iota(result.CenterSample.begin(), result.CenterSample.end(), 0u);
   PointList<2> centers(n);
   std::vector<double> keys(n);
   std::vector<double> radii(n);
@@ -135,12 +134,181 @@ CurveReconstructionResult ReconstructAtUnit(const PointList<2>& samples,
     result.NotConverged += c.CoarseConverged ? 0 : 1;
   }
   result.Pruning = PruneCenterPoints<2>(centers, keys, radii);
+  result.SampleOwner = result.Pruning.Owner;
+}
 
+/// The same selection with refined(s) only where it decides something: coarse(s) of
+/// every sample gives the pruning key (the refined width) and a bound on the distance
+/// from the sample to its centre; the scan by decreasing key refines a sample when it is
+/// selected, or when that bound cannot tell on which side of a selected centre's pruning
+/// circle its centre lies (the exact test is then PruneCenterPoints's).
+void PruneWhileRefining(const PointList<2>& samples, const CurveReconstructionParameters& parameters,
+  const CenterPointParameters& estimation, const ProgressCallback& progress, double progressBegin,
+  double progressEnd, CurveReconstructionResult& result)
+{
+  const double unit = estimation.FeatureSize;
+  const std::size_t n = samples.size();
+  const CenterPointEstimator<2> estimator(samples, estimation);
+  std::vector<std::uint32_t> all(n);
+  std::iota(all.begin(), all.end(), 0u);
+  const double progressMid = progressBegin + 0.8 * (progressEnd - progressBegin);
+  const std::vector<CoarseNeighbourhood<2>> coarse = estimator.EstimateCoarse(all, progress, progressBegin, progressMid);
+
+  // refined(s) is a rectangle of the coarse strip's samples, s among them, tilted by at
+  // most MaxTilt: its centre is within half its height of s, along a direction within
+  // MaxTilt of the strip normal, and its height is at most (strip width + refined width
+  // sin(MaxTilt)) / cos(MaxTilt).
+  const double sinTilt = std::sin(estimation.MaxTilt);
+  const double cosTilt = std::cos(estimation.MaxTilt);
+  std::vector<double> keys(n);
+  std::vector<double> radii(n);
+  std::vector<double> bounds(n);
+  double maxBound = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const CoarseNeighbourhood<2>& c = coarse[i];
+    keys[i] = c.RefinedWidth * unit;
+    radii[i] = unit * std::pow(keys[i] / unit, parameters.PruningExponent);
+    bounds[i] = c.Valid ? (unit * (0.5 * c.SlabWidth + 0.5 * c.RefinedWidth * sinTilt) / cosTilt) * (1.0 + 1e-9) + 1e-12 * unit
+                        : 0.0;
+    maxBound = std::max(maxBound, bounds[i]);
+    result.NotConverged += c.Converged ? 0 : 1;
+  }
+  std::vector<std::uint32_t> order(all);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] > keys[b]; });
+
+  constexpr std::uint32_t unassigned = ~std::uint32_t(0);
+  std::vector<std::uint32_t> owner(n, unassigned); // the selected sample whose circle holds the centre
+  std::vector<std::uint32_t> centerOf(n, unassigned);
+  std::vector<std::uint32_t> selected;
+  std::size_t scanned = 0;
+  // Only abort is checked while refining; the scan reports its progress.
+  auto position = [&] { return progressMid + (progressEnd - progressMid) * scanned / static_cast<double>(n); };
+  auto refine = [&](std::vector<std::uint32_t>& ids) {
+    ids.erase(std::remove_if(ids.begin(), ids.end(), [&](std::uint32_t u) { return centerOf[u] != unassigned; }),
+      ids.end());
+    std::vector<CoarseNeighbourhood<2>> from(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      from[k] = coarse[ids[k]];
+    }
+    const double at = position();
+    const std::vector<CenterPoint<2>> refined = estimator.Refine(ids, from, progress, at, at);
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      centerOf[ids[k]] = static_cast<std::uint32_t>(result.Centers.size());
+      result.Centers.push_back(refined[k]);
+      result.CenterSample.push_back(ids[k]);
+    }
+  };
+  const KdTree<2>& tree = estimator.SampleTree();
+  std::vector<std::uint32_t> near, pending;
+  for (const std::uint32_t s : order)
+  {
+    ++scanned;
+    if (owner[s] != unassigned)
+    {
+      continue;
+    }
+    owner[s] = s;
+    selected.push_back(s);
+    pending.assign(1, s);
+    refine(pending);
+    const Vec2 c = result.Centers[centerOf[s]].Center;
+    // PruneCenterPoints's test: KdTree::WithinRadius keeps squared distances below this.
+    const double r2 = radii[s] * radii[s] * (1.0 + 1e-12);
+    auto inCircle = [&](std::uint32_t u) { return (result.Centers[centerOf[u]].Center - c).squaredNorm() < r2; };
+    tree.WithinRadius(c, (radii[s] + maxBound) * (1.0 + 1e-9), near);
+    pending.clear();
+    for (const std::uint32_t u : near)
+    {
+      if (owner[u] != unassigned)
+      {
+        continue;
+      }
+      if (centerOf[u] != unassigned)
+      {
+        owner[u] = inCircle(u) ? s : unassigned;
+        continue;
+      }
+      // |centre - c|^2 = |q|^2 + 2 <q, o> + |o|^2 with |o| <= bound along a direction d
+      // within MaxTilt of the strip normal n: |<q, d>| <= |<q, n>| + |<q, perp(n)>| sin(MaxTilt).
+      const Vec2 q = samples[u] - c;
+      const Vec2& normal = coarse[u].Normal;
+      const double along = std::abs(q.dot(normal)) + std::abs(q.y() * normal.x() - q.x() * normal.y()) * sinTilt;
+      const double d2 = q.squaredNorm();
+      const double b = bounds[u];
+      if (d2 + 2.0 * b * along + b * b < r2 * (1.0 - 1e-9))
+      {
+        owner[u] = s;
+      }
+      else if (d2 - 2.0 * b * along <= r2 * (1.0 + 1e-9))
+      {
+        pending.push_back(u);
+      }
+    }
+    refine(pending);
+    for (const std::uint32_t u : pending)
+    {
+      owner[u] = inCircle(u) ? s : unassigned;
+    }
+    if (progress && !progress(position()))
+    {
+      throw Aborted{};
+    }
+  }
+
+  // Centres by sample id; the pruning in their indices.
+  std::vector<std::uint32_t> byId(result.Centers.size());
+  std::iota(byId.begin(), byId.end(), 0u);
+  std::sort(byId.begin(), byId.end(), [&](std::uint32_t a, std::uint32_t b) { return result.CenterSample[a] < result.CenterSample[b]; });
+  std::vector<CenterPoint<2>> centers(byId.size());
+  std::vector<std::uint32_t> sampleOf(byId.size());
+  for (std::size_t k = 0; k < byId.size(); ++k)
+  {
+    centers[k] = result.Centers[byId[k]];
+    sampleOf[k] = result.CenterSample[byId[k]];
+    centerOf[sampleOf[k]] = static_cast<std::uint32_t>(k);
+  }
+  result.Centers = std::move(centers);
+  result.CenterSample = std::move(sampleOf);
+  result.Pruning.Selected.clear();
+  for (const std::uint32_t s : selected)
+  {
+    result.Pruning.Selected.push_back(centerOf[s]);
+  }
+  result.Pruning.Owner.assign(result.Centers.size(), unassigned);
+  for (std::size_t k = 0; k < result.Centers.size(); ++k)
+  {
+    const std::uint32_t o = owner[result.CenterSample[k]];
+    result.Pruning.Owner[k] = o == unassigned ? unassigned : centerOf[o];
+  }
+  result.SampleOwner = std::move(owner);
+}
+
+CurveReconstructionResult ReconstructAtUnit(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, double unit, bool allCenters,
+  const ProgressCallback& progress, double progressBegin, double progressEnd)
+{
+  CurveReconstructionResult result;
+  result.FeatureSize = unit;
+  CenterPointParameters estimation = parameters.Estimation;
+  estimation.FeatureSize = unit;
+  const double progressMid = progressBegin + 0.9 * (progressEnd - progressBegin);
+  // A tilt of a right angle or more leaves the lazy scan without a bound.
+  if (allCenters || !(std::cos(estimation.MaxTilt) > 0.01))
+  {
+    EstimateAllAndPrune(samples, parameters, estimation, progress, progressBegin, progressMid, result);
+  }
+  else
+  {
+    PruneWhileRefining(samples, parameters, estimation, progress, progressBegin, progressMid, result);
+  }
   PointList<2> selected;
   selected.reserve(result.Pruning.Selected.size());
   for (const std::uint32_t s : result.Pruning.Selected)
   {
-    selected.push_back(centers[s]);
+    selected.push_back(result.Centers[s].Center);
   }
   const std::vector<Edge> edges = NNCrustEdges(selected);
   result.Curves = ExtractPolylines(selected.size(), edges, &result.Graph);
@@ -151,7 +319,10 @@ CurveReconstructionResult ReconstructAtUnit(const PointList<2>& samples,
       id = result.Pruning.Selected[id];
     }
   }
-  result.DensifiedCurves = Densify(result.Centers, result.Pruning, result.Curves);
+  if (allCenters)
+  {
+    result.DensifiedCurves = Densify(result.Centers, result.Pruning, result.Curves);
+  }
   if (progress && !progress(progressEnd))
   {
     throw Aborted{};
@@ -229,7 +400,8 @@ double EstimateCurveFeatureSize(const PointList<2>& allSamples,
   for (int round = 0; round < rounds; ++round)
   {
     const double span = (progressEnd - progressBegin) / rounds;
-    const CurveReconstructionResult pilot = ReconstructAtUnit(samples, parameters, unit, progress,
+    // Pilots need only the selected centres: the lazy pruning selects the same ones.
+    const CurveReconstructionResult pilot = ReconstructAtUnit(samples, parameters, unit, false, progress,
       progressBegin + round * span, progressBegin + (round + 1) * span);
     const bool clean =
       !pilot.Curves.empty() && pilot.Graph.Junctions == 0 && pilot.Graph.OpenChains == 0;
@@ -301,7 +473,7 @@ CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
     estimated = true;
   }
   CurveReconstructionResult result =
-    ReconstructAtUnit(samples, parameters, unit, progress, begin, 1.0);
+    ReconstructAtUnit(samples, parameters, unit, parameters.EstimateAllCenters, progress, begin, 1.0);
   result.FeatureSizeEstimated = estimated;
   return result;
 }

@@ -22,6 +22,14 @@ struct CurveReconstructionParameters
   CenterPointParameters Estimation;
   /// Pruning radius = FeatureSize * (width / FeatureSize)^PruningExponent (thesis: 1/3).
   double PruningExponent = 1.0 / 3.0;
+  /// true: the centre point of every sample (the thesis; needed for DensifiedCurves and
+  /// for a centre per sample). false: only the centres that decide the pruning — a sample
+  /// is refined when it is selected, or when the bound on the distance from a sample to its
+  /// centre (refined(s) lies in the coarse strip: half the strip's width plus half the
+  /// refined width times sin(MaxTilt), over cos(MaxTilt)) cannot tell whether it lies in
+  /// a selected centre's pruning disk. Curves and their selected centres are the same bit
+  /// for bit; Centers holds the refined ones only (CenterSample), DensifiedCurves is empty.
+  bool EstimateAllCenters = true;
   /// Rounds of the feature-size estimate when FeatureSize <= 0.
   int FeatureSizeIterations = 3;
   /// The estimate's pilot reconstructions use at most this many samples (every k-th):
@@ -31,18 +39,26 @@ struct CurveReconstructionParameters
 
 struct CurveReconstructionResult
 {
+  /// The estimated centre points: of every sample (EstimateAllCenters), or of those the
+  /// pruning refined, by increasing sample id.
   std::vector<CenterPoint<2>> Centers;
+  /// Source sample of each centre.
+  std::vector<std::uint32_t> CenterSample;
+  /// Of every sample, the sample of the selected centre whose pruning circle holds its
+  /// centre (itself if selected): the same in both modes.
+  std::vector<std::uint32_t> SampleOwner;
   PruningResult Pruning;
+  /// Pruning.Selected and Owner index Centers.
   /// Polylines through selected centres (ids index Centers).
   std::vector<Polyline> Curves;
   /// The same polylines with every unselected centre inserted, in order, along the
-  /// edge its sample belongs to (ids index Centers).
+  /// edge its sample belongs to (ids index Centers; empty without EstimateAllCenters).
   std::vector<Polyline> DensifiedCurves;
   PolylineGraphReport Graph;
   /// The length unit used, and whether it was estimated from the data.
   double FeatureSize = 0.0;
   bool FeatureSizeEstimated = false;
-  /// Samples whose coarse neighbourhood never met the Rho rule.
+  /// Samples whose coarse neighbourhood never met the Rho rule (of all samples).
   std::size_t NotConverged = 0;
 };
 
