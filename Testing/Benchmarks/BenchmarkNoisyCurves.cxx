@@ -264,11 +264,14 @@ void Evaluate(const CurveSet& truth, const PointList2& points, const std::vector
   }
 }
 
-Report RunFaithful(const CurveSet& truth, const PointList2& samples)
+/// allCenters: the default (every centre, pruned and densified rows); otherwise
+/// EstimateAllCenters off (the same pruned curves, one row).
+Report RunFaithful(const CurveSet& truth, const PointList2& samples, bool allCenters)
 {
   Report report;
   faithful::CurveReconstructionParameters parameters;
   parameters.Estimation.FeatureSize = 0.0; // estimated from the data (the default is 1)
+  parameters.EstimateAllCenters = allCenters;
   const double before = faithful::testing::PeakMegabytes();
   const auto start = std::chrono::steady_clock::now();
   const faithful::CurveReconstructionResult result = faithful::ReconstructCurves(samples, parameters);
@@ -281,9 +284,10 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples)
   {
     centers.push_back(c.Center);
   }
-  const char* names[2] = { "faithful", "faithful-dense" };
+  const char* names[2] = { allCenters ? "faithful" : "faithful-lazy", "faithful-dense" };
   const std::vector<Polyline>* outputs[2] = { &result.Curves, &result.DensifiedCurves };
-  for (int k = 0; k < 2; ++k)
+  report.Count = allCenters ? 2 : 1;
+  for (int k = 0; k < report.Count; ++k)
   {
     Row& row = report.Rows[k];
     faithful::testing::CopyText(row.Method, sizeof(row.Method), names[k]);
@@ -300,7 +304,6 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples)
     }
   }
   report.TargetVertices = report.Rows[0].Vertices;
-  report.Count = 2;
   report.Ok = true;
   return report;
 }
@@ -489,7 +492,8 @@ int main(int argc, char* argv[])
                                 Ellipse(Vec2(0, 0), 2.0, 1.0), Flower(Vec2(6, 0), 1.5, 0.15, 5) }) });
   }
 
-  std::printf("# Faithful ReconstructCurves (defaults, estimated feature size, all threads) vs "
+  std::printf("# Faithful ReconstructCurves (defaults, estimated feature size, all threads; faithful-lazy: "
+              "EstimateAllCenters off, the same pruned curves) vs "
               "CGAL %s Optimal_transportation_reconstruction_2 (single-threaded)\n",
     CGAL_VERSION_STR);
   std::printf("# threads: %u; OTR2 stop: %s; OTR2 up to n = %zu\n", std::thread::hardware_concurrency(),
@@ -510,7 +514,7 @@ int main(int argc, char* argv[])
       for (const double delta : { 0.005, 0.02 })
       {
         const PointList2 samples = shape.Curves->Sample(n, delta, seed);
-        const Report faithfulReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples); });
+        const Report faithfulReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples, true); });
         if (!faithfulReport.Ok)
         {
           PrintFailure(shape.Name, n, delta, "faithful", faithfulReport);
@@ -518,6 +522,15 @@ int main(int argc, char* argv[])
         for (int k = 0; k < faithfulReport.Count; ++k)
         {
           PrintRow(shape.Name, n, delta, faithfulReport.Rows[k]);
+        }
+        const Report lazyReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples, false); });
+        if (!lazyReport.Ok)
+        {
+          PrintFailure(shape.Name, n, delta, "faithful-lazy", lazyReport);
+        }
+        for (int k = 0; k < lazyReport.Count; ++k)
+        {
+          PrintRow(shape.Name, n, delta, lazyReport.Rows[k]);
         }
         if (n > otr2MaxN)
         {
