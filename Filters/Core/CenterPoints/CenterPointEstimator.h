@@ -134,6 +134,10 @@ public:
 
 private:
   struct Structures;
+  /// result[k] = body(structures, k, result[k]) for every sample ids[k], in parallel.
+  template <class T, class Body>
+  std::vector<T> ForEachSample(const std::vector<std::uint32_t>& ids, Body&& body, const ProgressCallback& progress,
+    double progressBegin, double progressEnd) const;
   std::unique_ptr<Structures> Data;
 };
 

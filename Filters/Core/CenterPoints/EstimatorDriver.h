@@ -334,54 +334,52 @@ const KdTree<D>& CenterPointEstimator<D>::SampleTree() const
 }
 
 template <int D>
-std::vector<CenterPoint<D>> CenterPointEstimator<D>::Estimate(const std::vector<std::uint32_t>& ids,
+template <class T, class Body>
+std::vector<T> CenterPointEstimator<D>::ForEachSample(const std::vector<std::uint32_t>& ids, Body&& body,
   const ProgressCallback& progress, double progressBegin, double progressEnd) const
 {
-  std::vector<CenterPoint<D>> result(ids.size());
+  std::vector<T> result(ids.size());
   if (!this->Data || ids.empty())
   {
     return result;
   }
   const Structures& data = *this->Data;
-  const double unit = data.Parameters.FeatureSize;
   // Neighbouring samples share most of their neighbourhoods: visited in Morton order
   // they find them in cache (results land at their own positions, so nothing else moves).
   const std::vector<std::uint32_t> order = detail::MortonOrder(data.Samples, ids);
   ParallelFor(
-    ids.size(),
-    [&](std::size_t j) {
-      const std::size_t k = order[j];
+    ids.size(), [&](std::size_t j) { body(data, order[j], result[order[j]]); }, progress, progressBegin,
+    progressEnd, data.Parameters.Threads);
+  return result;
+}
+
+template <int D>
+std::vector<CenterPoint<D>> CenterPointEstimator<D>::Estimate(const std::vector<std::uint32_t>& ids,
+  const ProgressCallback& progress, double progressBegin, double progressEnd) const
+{
+  return this->ForEachSample<CenterPoint<D>>(
+    ids,
+    [&](const Structures& data, std::size_t k, CenterPoint<D>& point) {
       const std::size_t s = ids[k];
-      CenterPoint<D>& point = result[k];
       detail::RefineOne<D>(data.Index, data.Samples, s, data.Parameters,
         detail::CoarseOne<D>(data.Tree, data.Sparse, data.Index, data.Samples, s, data.InitialCount, data.Parameters),
         point);
-      detail::ToInputUnits<D>(data.Samples[s], unit, point);
+      detail::ToInputUnits<D>(data.Samples[s], data.Parameters.FeatureSize, point);
     },
-    progress, progressBegin, progressEnd, data.Parameters.Threads);
-  return result;
+    progress, progressBegin, progressEnd);
 }
 
 template <int D>
 std::vector<CoarseNeighbourhood<D>> CenterPointEstimator<D>::EstimateCoarse(const std::vector<std::uint32_t>& ids,
   const ProgressCallback& progress, double progressBegin, double progressEnd) const
 {
-  std::vector<CoarseNeighbourhood<D>> result(ids.size());
-  if (!this->Data || ids.empty())
-  {
-    return result;
-  }
-  const Structures& data = *this->Data;
-  const std::vector<std::uint32_t> order = detail::MortonOrder(data.Samples, ids);
-  ParallelFor(
-    ids.size(),
-    [&](std::size_t j) {
-      const std::size_t k = order[j];
-      result[k] = detail::CoarseOne<D>(
+  return this->ForEachSample<CoarseNeighbourhood<D>>(
+    ids,
+    [&](const Structures& data, std::size_t k, CoarseNeighbourhood<D>& coarse) {
+      coarse = detail::CoarseOne<D>(
         data.Tree, data.Sparse, data.Index, data.Samples, ids[k], data.InitialCount, data.Parameters);
     },
-    progress, progressBegin, progressEnd, data.Parameters.Threads);
-  return result;
+    progress, progressBegin, progressEnd);
 }
 
 template <int D>
@@ -389,23 +387,13 @@ std::vector<CenterPoint<D>> CenterPointEstimator<D>::Refine(const std::vector<st
   const std::vector<CoarseNeighbourhood<D>>& coarse, const ProgressCallback& progress, double progressBegin,
   double progressEnd) const
 {
-  std::vector<CenterPoint<D>> result(ids.size());
-  if (!this->Data || ids.empty())
-  {
-    return result;
-  }
-  const Structures& data = *this->Data;
-  const double unit = data.Parameters.FeatureSize;
-  const std::vector<std::uint32_t> order = detail::MortonOrder(data.Samples, ids);
-  ParallelFor(
-    ids.size(),
-    [&](std::size_t j) {
-      const std::size_t k = order[j];
-      detail::RefineOne<D>(data.Index, data.Samples, ids[k], data.Parameters, coarse[k], result[k]);
-      detail::ToInputUnits<D>(data.Samples[ids[k]], unit, result[k]);
+  return this->ForEachSample<CenterPoint<D>>(
+    ids,
+    [&](const Structures& data, std::size_t k, CenterPoint<D>& point) {
+      detail::RefineOne<D>(data.Index, data.Samples, ids[k], data.Parameters, coarse[k], point);
+      detail::ToInputUnits<D>(data.Samples[ids[k]], data.Parameters.FeatureSize, point);
     },
-    progress, progressBegin, progressEnd, data.Parameters.Threads);
-  return result;
+    progress, progressBegin, progressEnd);
 }
 
 template <int D>
