@@ -35,7 +35,8 @@ struct Slab
 };
 
 /// The dimension's search structure over the samples (2D: HullTree2), which also answers
-/// SquaredDistancesWithin(q, r, out) for the k-th nearest radius.
+/// SquaredDistancesWithin(q, r, out) and SquaredDistancesInAnnulus(q, rIn, rOut, out) for
+/// the k-th nearest radius.
 template <int D>
 struct NeighbourhoodIndex;
 
@@ -124,11 +125,19 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
   };
   if (hintTree == &tree && hintK == k && hintRadius > 0.0)
   {
+    // The k-th nearest radius is 1-Lipschitz: within offset of the hint's. The samples
+    // nearer than the lower end are counted, not gathered.
     const double offset = (q - hintPoint).norm();
-    const double kth = offset <= hintRadius ? kthWithin((hintRadius + offset) * (1.0 + 1e-12)) : -1.0;
-    if (kth >= 0.0)
+    if (offset <= hintRadius)
     {
-      return remember(kth);
+      const std::uint32_t inner = index.SquaredDistancesInAnnulus(
+        q, (hintRadius - offset) * (1.0 - 1e-12), (hintRadius + offset) * (1.0 + 1e-12), squaredDistances);
+      if (inner < k && inner + squaredDistances.size() >= k)
+      {
+        const auto kth = squaredDistances.begin() + (k - inner - 1);
+        std::nth_element(squaredDistances.begin(), kth, squaredDistances.end());
+        return remember(std::sqrt(*kth));
+      }
     }
   }
   if (sparse.Stride == 1 || k <= 2 * sparse.Stride)

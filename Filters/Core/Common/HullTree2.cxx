@@ -113,13 +113,9 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
 }
 
 /// Depth-first walk over the nodes that meet disk(c, r) ∩ R for a convex region R:
-/// classify(node) tells whether the node's box is outside R, inside it, or crosses it;
-/// contains(q) whether q - c (a point, relative to c) is in R. inside(node) receives
-/// the nodes wholly in disk ∩ R, point(p) the points of the leaves their boundary
-/// crosses that lie in disk ∩ R.
-template <class Classify, class Contains, class Inside, class Point>
-void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains,
-  Inside&& inside, Point&& point) const
+/// classify(node) tells whether the node's box is outside R, inside it, or crosses it.
+template <class Classify, class Inside, class Leaf>
+void HullTree2::VisitNodes(const Vec2& c, double r, Classify&& classify, Inside&& inside, Leaf&& leaf) const
 {
   if (this->Nodes.empty())
   {
@@ -147,15 +143,7 @@ void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& co
     }
     else if (node.Left < 0)
     {
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
-      {
-        const Vec2& p = this->Sorted[i];
-        const Vec2 q = p - c;
-        if (q.squaredNorm() <= r2 && contains(q))
-        {
-          point(p);
-        }
-      }
+      leaf(node);
     }
     else
     {
@@ -163,6 +151,26 @@ void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& co
       stack[top++] = node.Right;
     }
   }
+}
+
+/// contains(q) tells whether q - c (a point, relative to c) is in R; point(p) receives the
+/// points of the leaves the boundary of disk ∩ R crosses that lie in it.
+template <class Classify, class Contains, class Inside, class Point>
+void HullTree2::Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains,
+  Inside&& inside, Point&& point) const
+{
+  const double r2 = r * r * (1.0 + 1e-12);
+  this->VisitNodes(c, r, classify, inside, [&](const Node& node) {
+    for (std::uint32_t i = node.Begin; i < node.End; ++i)
+    {
+      const Vec2& p = this->Sorted[i];
+      const Vec2 q = p - c;
+      if (q.squaredNorm() <= r2 && contains(q))
+      {
+        point(p);
+      }
+    }
+  });
 }
 
 void HullTree2::DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const
@@ -308,6 +316,53 @@ void HullTree2::SquaredDistancesWithin(const Vec2& c, double r, std::vector<doub
       }
     },
     [&](const Vec2& p) { out.push_back((p - c).squaredNorm()); });
+}
+
+std::uint32_t HullTree2::SquaredDistancesInAnnulus(
+  const Vec2& c, double rIn, double rOut, std::vector<double>& out) const
+{
+  out.clear();
+  std::uint32_t inner = 0;
+  const double in2 = rIn * rIn;
+  const double out2 = rOut * rOut * (1.0 + 1e-12); // as Walk's
+  auto offer = [&](double d2) {
+    if (d2 <= in2)
+    {
+      ++inner;
+    }
+    else
+    {
+      out.push_back(d2);
+    }
+  };
+  // The points SquaredDistancesWithin(c, rOut) gives: those of the nodes inside the outer
+  // disk without a test, those of the other leaves that pass it.
+  this->VisitNodes(
+    c, rOut, [](const Node&) { return Region::Inside; },
+    [&](const Node& node) {
+      // Every point's computed squared distance is then at most in2: the margin covers its
+      // rounding.
+      if (BoxFarthest2(c, node.Low, node.High) <= in2 * (1.0 - 1e-12))
+      {
+        inner += node.End - node.Begin;
+        return;
+      }
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        offer((this->Sorted[i] - c).squaredNorm());
+      }
+    },
+    [&](const Node& node) {
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const double d2 = (this->Sorted[i] - c).squaredNorm();
+        if (d2 <= out2)
+        {
+          offer(d2);
+        }
+      }
+    });
+  return inner;
 }
 
 std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const

@@ -60,6 +60,12 @@ public:
   /// (those of a node inside the disk without a test each).
   void SquaredDistancesWithin(const Vec2& c, double r, std::vector<double>& out) const;
 
+  /// SquaredDistancesWithin(c, rOut) split at rIn (<= rOut): returns how many of those
+  /// squared distances are at most rIn^2 and puts only the others in `out` (the nodes
+  /// inside the inner disk are counted without a test each). The k-th nearest radius
+  /// between rIn and rOut is then the (k - count)-th smallest of `out`, the same value.
+  std::uint32_t SquaredDistancesInAnnulus(const Vec2& c, double rIn, double rOut, std::vector<double>& out) const;
+
   /// Number of points with |p - c| <= r and |<p - c, t>| <= half.
   std::uint32_t SlabCount(const Vec2& c, double r, const Vec2& d, double half) const;
 
@@ -78,6 +84,12 @@ private:
     Inside,
     Crosses
   };
+  /// Every node meeting disk(c, r) that classify does not put Outside: inside(node) for
+  /// those wholly in the disk and classified Inside, leaf(node) for the other leaves.
+  template <class Classify, class Inside, class Leaf>
+  void VisitNodes(const Vec2& c, double r, Classify&& classify, Inside&& inside, Leaf&& leaf) const;
+  /// The same, with the points of those leaves that lie in the disk and pass contains
+  /// (given p - c) handed to point(p).
   template <class Classify, class Contains, class Inside, class Point>
   void Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains, Inside&& inside,
     Point&& point) const;
