@@ -60,7 +60,9 @@ void ParallelFor(std::size_t n, const std::function<void(std::size_t)>& body,
   };
 
   std::vector<std::thread> pool;
-  const unsigned extra = static_cast<unsigned>(std::min<std::size_t>(threads - 1, n / chunk));
+  // One chunk needs no second thread (the lazy curve pruning refines one sample at a time).
+  const std::size_t chunks = (n + chunk - 1) / chunk;
+  const unsigned extra = static_cast<unsigned>(std::min<std::size_t>(threads - 1, chunks > 0 ? chunks - 1 : 0));
   for (unsigned t = 0; t < extra; ++t)
   {
     pool.emplace_back([&]() {
