@@ -40,9 +40,13 @@ struct Outcome
   vtkIdType Centers = 0;
 };
 
+/// Every case runs twice: with the default EstimateAllCenters and without it.
+bool estimateAllCenters = true;
+
 Outcome Run(vtkPolyData* input, const std::function<void(vtkNoisyCurveReconstruction*)>& setup = nullptr)
 {
   vtkNew<vtkNoisyCurveReconstruction> filter;
+  filter->SetEstimateAllCenters(estimateAllCenters);
   vtkNew<faithful_test::MessageObserver> observer;
   observer->Watch(filter);
   observer->Watch(filter->GetExecutive());
@@ -62,7 +66,7 @@ void Expect(bool condition, const std::string& what, const Outcome& o)
   if (!condition)
   {
     ++failures;
-    std::cerr << "FAILED: " << what << "\n  errors: " << o.Errors << "\n  warnings: " << o.Warnings << "\n";
+    std::cerr << "FAILED" << (estimateAllCenters ? "" : " (EstimateAllCenters off)") << ": " << what << "\n  errors: " << o.Errors << "\n  warnings: " << o.Warnings << "\n";
   }
 }
 
@@ -73,9 +77,9 @@ void ExpectRejected(const std::string& what, vtkPolyData* input, const std::stri
   Expect(o.Errors.find(keyword) != std::string::npos, what + ": error mentions '" + keyword + "'", o);
   Expect(o.CurvePoints == 0 && o.Centers == 0, what + ": outputs are empty", o);
 }
-} // namespace
 
-int TestNoisyCurveReconstructionBadInput(int, char*[])
+
+void RunEveryCase()
 {
   {
     vtkNew<vtkPolyData> empty;
@@ -162,6 +166,16 @@ int TestNoisyCurveReconstructionBadInput(int, char*[])
     const Outcome o =
       Run(input, [&](vtkNoisyCurveReconstruction* f) { f->AddObserver(vtkCommand::ProgressEvent, abort); });
     Expect(o.CurvePoints == 0, "aborted: empty output", o);
+  }
+}
+} // namespace
+
+int TestNoisyCurveReconstructionBadInput(int, char*[])
+{
+  for (const bool all : { true, false })
+  {
+    estimateAllCenters = all;
+    RunEveryCase();
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
