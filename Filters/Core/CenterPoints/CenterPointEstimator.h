@@ -90,8 +90,9 @@ struct CoarseNeighbourhood
   double Radius = 0.0;
   double SlabWidth = 0.0;
   Vec<D> Normal = Vec<D>::Zero();
-  /// Width of refined(s), known from the two radii (curves: the pruning key; zero when
-  /// every sample in reach coincides with s).
+  /// Width of refined(s), known from the two radii (curves: the rectangle's width, the
+  /// pruning key; surfaces: the tube radius r_p / 4); zero when every sample in reach
+  /// coincides with s.
   double RefinedWidth = 0.0;
   bool Converged = false;
   /// False when every sample in reach coincides with s: no slab, the centre is s.
@@ -125,9 +126,6 @@ public:
   std::vector<CenterPoint<D>> Refine(const std::vector<std::uint32_t>& ids,
     const std::vector<CoarseNeighbourhood<D>>& coarse, const ProgressCallback& progress = nullptr,
     double progressBegin = 0.0, double progressEnd = 1.0) const;
-
-  /// The length unit of the parameters (FeatureSize).
-  double Unit() const;
 
   /// The k-d tree over the samples (not for an estimator of no samples).
   const KdTree<D>& SampleTree() const;

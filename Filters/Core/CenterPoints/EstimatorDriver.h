@@ -406,12 +406,6 @@ std::vector<CenterPoint<D>> CenterPointEstimator<D>::Refine(const std::vector<st
 }
 
 template <int D>
-double CenterPointEstimator<D>::Unit() const
-{
-  return this->Data ? this->Data->Parameters.FeatureSize : 0.0;
-}
-
-template <int D>
 std::vector<CenterPoint<D>> EstimateCenterPoints(const PointList<D>& samples,
   const CenterPointParameters& parameters, const ProgressCallback& progress, double progressBegin,
   double progressEnd)
