@@ -45,6 +45,22 @@ def main():
             failures.append("missing centre array " + name)
     if not 0.4 < f.GetUsedFeatureSize() < 2.5:
         failures.append("feature size estimate %g far from 1" % f.GetUsedFeatureSize())
+    # EstimateAllCenters off: the same curve points, fewer centres, no densified output.
+    lazy = vtkNoisyCurveReconstruction()
+    lazy.SetInputData(sample)
+    lazy.EstimateAllCentersOff()
+    lazy.Update()
+    if lazy.GetEstimateAllCenters():
+        failures.append("EstimateAllCentersOff did not switch the property")
+    same = lazy.GetOutput(0).GetNumberOfPoints() == curves.GetNumberOfPoints() and all(
+        lazy.GetOutput(0).GetPoint(i) == curves.GetPoint(i) for i in range(curves.GetNumberOfPoints()))
+    if not same:
+        failures.append("EstimateAllCenters off changed the curves")
+    if not 0 < lazy.GetOutput(1).GetNumberOfPoints() < sample.GetNumberOfPoints() // 2:
+        failures.append("EstimateAllCenters off refined %d of %d samples"
+                        % (lazy.GetOutput(1).GetNumberOfPoints(), sample.GetNumberOfPoints()))
+    if lazy.GetOutput(2).GetNumberOfPoints() != 0:
+        failures.append("EstimateAllCenters off still densified")
     # Parameters round-trip and clamp like every VTK property.
     f.SetRho(0.1)
     if f.GetRho() != 1.0:
