@@ -24,7 +24,7 @@
  * point inserted along the edge its sample belongs to (same topology).
  *
  * EstimateAllCenters off skips refined(s) wherever the pruning does not need it: port 0
- * is the same, bit for bit, in about a third of the time; port 1 then holds only the
+ * is the same, bit for bit, in 45-75% of the time; port 1 then holds only the
  * refined centres and port 2 is empty.
  */
 #ifndef vtkNoisyCurveReconstruction_h
@@ -116,7 +116,8 @@ public:
    * densified curves (port 2). Off: refined(s) only for the selected samples and for
    * those whose centre may lie on either side of a selected centre's pruning circle (a
    * bound from coarse(s) decides the others): the same curves on port 0, bit for bit,
-   * about 3x faster (README); port 1 holds the refined centres only, port 2 is empty.
+   * 1.3-2.3x faster at 1e5-1e6 samples (README); port 1 holds the refined centres only,
+   * port 2 is empty.
    */
   vtkSetMacro(EstimateAllCenters, bool);
   vtkGetMacro(EstimateAllCenters, bool);

@@ -194,8 +194,8 @@
           On (default): every sample's centre point is estimated (the Centers output) and
           the densified curves are made. Off: refined(s) is computed only for the selected
           samples and for those whose centre may lie on either side of a selected
-          centre's pruning circle; the Curves output is the same, bit for bit, about three
-          times faster; Centers holds only the refined centres and the densified output
+          centre's pruning circle; the Curves output is the same, bit for bit, 1.3 to 2.3
+          times faster at 1e5 to 1e6 samples; Centers holds only the refined centres and the densified output
           is empty.
         </Documentation>
       </IntVectorProperty>
