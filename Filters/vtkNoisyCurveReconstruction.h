@@ -25,7 +25,7 @@
  *
  * EstimateAllCenters off skips refined(s) wherever the pruning does not need it: port 0
  * is the same, bit for bit, in 45-75% of the time; port 1 then holds only the
- * refined centres and port 2 is empty.
+ * refined centres (CurveId -1 for those not selected) and port 2 is empty.
  */
 #ifndef vtkNoisyCurveReconstruction_h
 #define vtkNoisyCurveReconstruction_h

@@ -103,6 +103,44 @@ TEST(CenterPoints, RefinedRectangleIsTheExtentOfItsSamples)
   }
 }
 
+// The bound the lazy curve pruning rests on: refined(s)'s centre is within half the coarse
+// strip's width of s, along an axis within MaxTilt of the strip normal; and EstimateCoarse
+// then Refine is Estimate, bit for bit.
+TEST(CenterPoints, CentreIsWithinHalfTheCoarseStripOfItsSample)
+{
+  const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
+  for (const double delta : { 0.005, 0.02, 0.05 })
+  {
+    const PointList<2> samples = truth.Sample(20000, delta, 11);
+    CenterPointParameters parameters;
+    const CenterPointEstimator<2> estimator(samples, parameters);
+    std::vector<std::uint32_t> ids(samples.size());
+    for (std::uint32_t i = 0; i < ids.size(); ++i)
+    {
+      ids[i] = i;
+    }
+    const std::vector<CenterPoint<2>> full = estimator.Estimate(ids);
+    const std::vector<CoarseNeighbourhood<2>> coarse = estimator.EstimateCoarse(ids);
+    const std::vector<CenterPoint<2>> refined = estimator.Refine(ids, coarse);
+    double tightest = 0.0;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+    {
+      const CenterPoint<2>& p = full[i];
+      const CenterPoint<2>& q = refined[i];
+      ASSERT_TRUE(p.Center == q.Center && p.Normal == q.Normal && p.Height == q.Height && p.Width == q.Width &&
+        p.CoarseWidth == q.CoarseWidth && p.RefinedCount == q.RefinedCount)
+        << "delta " << delta << ": Refine(EstimateCoarse) differs from Estimate at " << i;
+      const double half = 0.5 * coarse[i].SlabWidth * parameters.FeatureSize;
+      const double offset = (p.Center - samples[i]).norm();
+      EXPECT_LE(offset, half * (1.0 + 1e-9) + 1e-12) << "delta " << delta << " sample " << i;
+      EXPECT_GE(std::abs(p.Normal.dot(coarse[i].Normal)), std::cos(parameters.MaxTilt) - 1e-12)
+        << "delta " << delta << " sample " << i;
+      tightest = std::max(tightest, half > 0.0 ? offset / half : 0.0);
+    }
+    EXPECT_GT(tightest, 0.5) << "delta " << delta << ": the bound is far from every offset";
+  }
+}
+
 TEST(CenterPoints, ProgressCanAbort)
 {
   const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });

@@ -91,8 +91,8 @@ struct CoarseNeighbourhood
   double SlabWidth = 0.0;
   Vec<D> Normal = Vec<D>::Zero();
   /// Width of refined(s), known from the two radii (curves: the rectangle's width, the
-  /// pruning key; surfaces: the tube radius r_p / 4); zero when every sample in reach
-  /// coincides with s.
+  /// pruning key, CenterPoint::Width bit for bit; surfaces: the tube radius r_p / 4, up to
+  /// the last bit); zero when every sample in reach coincides with s.
   double RefinedWidth = 0.0;
   bool Converged = false;
   /// False when every sample in reach coincides with s: no slab, the centre is s.

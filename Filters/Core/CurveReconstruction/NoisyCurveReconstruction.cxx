@@ -148,31 +148,46 @@ void PruneWhileRefining(const PointList<2>& samples, const CurveReconstructionPa
 {
   const double unit = estimation.FeatureSize;
   const std::size_t n = samples.size();
+  if (n == 0)
+  {
+    return;
+  }
   const CenterPointEstimator<2> estimator(samples, estimation);
   std::vector<std::uint32_t> all(n);
   std::iota(all.begin(), all.end(), 0u);
   const double progressMid = progressBegin + 0.8 * (progressEnd - progressBegin);
   const std::vector<CoarseNeighbourhood<2>> coarse = estimator.EstimateCoarse(all, progress, progressBegin, progressMid);
 
-  // refined(s) is a rectangle of the coarse strip's samples, s among them, tilted by at
-  // most MaxTilt: its centre is within half its height of s, along a direction within
-  // MaxTilt of the strip normal, and its height is at most (strip width + refined width
-  // sin(MaxTilt)) / cos(MaxTilt).
-  const double sinTilt = std::sin(estimation.MaxTilt);
-  const double cosTilt = std::cos(estimation.MaxTilt);
+  // refined(s) holds s and is the lowest of rectangles tilted within MaxTilt of the strip
+  // normal, the untilted one among them, whose samples lie in the coarse strip: its height
+  // is at most the strip's width, and its centre is within half its height of s along its
+  // axis, within MaxTilt of the strip normal (RefineNeighbourhood<2>; no tilt below 0).
+  const double sinTilt = std::sin(std::max(0.0, estimation.MaxTilt));
   std::vector<double> keys(n);
   std::vector<double> radii(n);
   std::vector<double> bounds(n);
-  double maxBound = 0.0;
   for (std::size_t i = 0; i < n; ++i)
   {
     const CoarseNeighbourhood<2>& c = coarse[i];
     keys[i] = c.RefinedWidth * unit;
     radii[i] = unit * std::pow(keys[i] / unit, parameters.PruningExponent);
-    bounds[i] = c.Valid ? (unit * (0.5 * c.SlabWidth + 0.5 * c.RefinedWidth * sinTilt) / cosTilt) * (1.0 + 1e-9) + 1e-12 * unit
-                        : 0.0;
-    maxBound = std::max(maxBound, bounds[i]);
+    bounds[i] = c.Valid ? 0.5 * c.SlabWidth * unit * (1.0 + 1e-9) + 1e-12 * unit : 0.0;
     result.NotConverged += c.Converged ? 0 : 1;
+  }
+  // The gathers around a selected centre reach the largest bound of all but the widest 1%
+  // (coarse disks grown far: outliers, corners); those few are tested against every
+  // selection directly.
+  std::vector<double> sortedBounds(bounds);
+  const std::size_t quantile = n - 1 - n / 100;
+  std::nth_element(sortedBounds.begin(), sortedBounds.begin() + quantile, sortedBounds.end());
+  const double gatherBound = sortedBounds[quantile];
+  std::vector<std::uint32_t> wide;
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    if (bounds[i] > gatherBound)
+    {
+      wide.push_back(i);
+    }
   }
   std::vector<std::uint32_t> order(all);
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] > keys[b]; });
@@ -185,6 +200,8 @@ void PruneWhileRefining(const PointList<2>& samples, const CurveReconstructionPa
   // Only abort is checked while refining; the scan reports its progress.
   auto position = [&] { return progressMid + (progressEnd - progressMid) * scanned / static_cast<double>(n); };
   auto refine = [&](std::vector<std::uint32_t>& ids) {
+    std::sort(ids.begin(), ids.end()); // a wide sample may come twice
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     ids.erase(std::remove_if(ids.begin(), ids.end(), [&](std::uint32_t u) { return centerOf[u] != unassigned; }),
       ids.end());
     std::vector<CoarseNeighbourhood<2>> from(ids.size());
@@ -218,7 +235,8 @@ void PruneWhileRefining(const PointList<2>& samples, const CurveReconstructionPa
     // PruneCenterPoints's test: KdTree::WithinRadius keeps squared distances below this.
     const double r2 = radii[s] * radii[s] * (1.0 + 1e-12);
     auto inCircle = [&](std::uint32_t u) { return (result.Centers[centerOf[u]].Center - c).squaredNorm() < r2; };
-    tree.WithinRadius(c, (radii[s] + maxBound) * (1.0 + 1e-9), near);
+    tree.WithinRadius(c, (radii[s] + gatherBound) * (1.0 + 1e-9), near);
+    near.insert(near.end(), wide.begin(), wide.end()); // refine() drops a second copy
     pending.clear();
     for (const std::uint32_t u : near)
     {
@@ -233,6 +251,7 @@ void PruneWhileRefining(const PointList<2>& samples, const CurveReconstructionPa
       }
       // |centre - c|^2 = |q|^2 + 2 <q, o> + |o|^2 with |o| <= bound along a direction d
       // within MaxTilt of the strip normal n: |<q, d>| <= |<q, n>| + |<q, perp(n)>| sin(MaxTilt).
+      // (A second copy of a wide sample repeats the same decision.)
       const Vec2 q = samples[u] - c;
       const Vec2& normal = coarse[u].Normal;
       const double along = std::abs(q.dot(normal)) + std::abs(q.y() * normal.x() - q.x() * normal.y()) * sinTilt;
@@ -295,8 +314,8 @@ CurveReconstructionResult ReconstructAtUnit(const PointList<2>& samples,
   CenterPointParameters estimation = parameters.Estimation;
   estimation.FeatureSize = unit;
   const double progressMid = progressBegin + 0.9 * (progressEnd - progressBegin);
-  // A tilt of a right angle or more leaves the lazy scan without a bound.
-  if (allCenters || !(std::cos(estimation.MaxTilt) > 0.01))
+  // A tilt of nearly a right angle or more leaves the lazy scan without a bound.
+  if (allCenters || !(estimation.MaxTilt <= 1.5))
   {
     EstimateAllAndPrune(samples, parameters, estimation, progress, progressBegin, progressMid, result);
   }

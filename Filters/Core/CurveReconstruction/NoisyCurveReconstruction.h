@@ -24,11 +24,11 @@ struct CurveReconstructionParameters
   double PruningExponent = 1.0 / 3.0;
   /// true: the centre point of every sample (the thesis; needed for DensifiedCurves and
   /// for a centre per sample). false: only the centres that decide the pruning — a sample
-  /// is refined when it is selected, or when the bound on the distance from a sample to its
-  /// centre (refined(s) lies in the coarse strip: half the strip's width plus half the
-  /// refined width times sin(MaxTilt), over cos(MaxTilt)) cannot tell whether it lies in
-  /// a selected centre's pruning disk. Curves and their selected centres are the same bit
-  /// for bit; Centers holds the refined ones only (CenterSample), DensifiedCurves is empty.
+  /// is refined when it is selected, or when a bound on its centre (within half the coarse
+  /// strip's width of the sample, along an axis within MaxTilt of the strip normal) cannot
+  /// tell whether it lies in a selected centre's pruning circle. The same samples are
+  /// selected, with the same centres, curves and SampleOwner, bit for bit; Centers holds
+  /// the refined centres only (CenterSample: whose), DensifiedCurves is empty.
   bool EstimateAllCenters = true;
   /// Rounds of the feature-size estimate when FeatureSize <= 0.
   int FeatureSizeIterations = 3;
@@ -47,8 +47,8 @@ struct CurveReconstructionResult
   /// Of every sample, the sample of the selected centre whose pruning circle holds its
   /// centre (itself if selected): the same in both modes.
   std::vector<std::uint32_t> SampleOwner;
+  /// Selected and Owner index Centers.
   PruningResult Pruning;
-  /// Pruning.Selected and Owner index Centers.
   /// Polylines through selected centres (ids index Centers).
   std::vector<Polyline> Curves;
   /// The same polylines with every unselected centre inserted, in order, along the
