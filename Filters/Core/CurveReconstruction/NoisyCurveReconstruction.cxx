@@ -112,6 +112,13 @@ std::vector<Polyline> Densify(const std::vector<CenterPoint<2>>& centers,
   return dense;
 }
 
+/// The pruning radius of a centre of refined width `width` (input units): width^exponent
+/// in feature-size units. One formula for both pruning orders, so that they agree to the bit.
+double PruningRadius(double width, double unit, const CurveReconstructionParameters& parameters)
+{
+  return unit * std::pow(width / unit, parameters.PruningExponent);
+}
+
 /// The thesis's order: the centre of every sample, then pruning.
 void EstimateAllAndPrune(const PointList<2>& samples, const CurveReconstructionParameters& parameters,
   const CenterPointParameters& estimation, const ProgressCallback& progress, double progressBegin,
@@ -130,7 +137,7 @@ void EstimateAllAndPrune(const PointList<2>& samples, const CurveReconstructionP
     const CenterPoint<2>& c = result.Centers[i];
     centers[i] = c.Center;
     keys[i] = c.Width;
-    radii[i] = unit * std::pow(c.Width / unit, parameters.PruningExponent);
+    radii[i] = PruningRadius(c.Width, unit, parameters);
     result.NotConverged += c.CoarseConverged ? 0 : 1;
   }
   result.Pruning = PruneCenterPoints<2>(centers, keys, radii);
@@ -170,7 +177,7 @@ void PruneWhileRefining(const PointList<2>& samples, const CurveReconstructionPa
   {
     const CoarseNeighbourhood<2>& c = coarse[i];
     keys[i] = c.RefinedWidth * unit;
-    radii[i] = unit * std::pow(keys[i] / unit, parameters.PruningExponent);
+    radii[i] = PruningRadius(keys[i], unit, parameters);
     bounds[i] = c.Valid ? 0.5 * c.SlabWidth * unit * (1.0 + 1e-9) + 1e-12 * unit : 0.0;
     result.NotConverged += c.Converged ? 0 : 1;
   }

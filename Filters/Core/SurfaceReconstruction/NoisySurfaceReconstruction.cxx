@@ -314,9 +314,7 @@ SampleFitParameters FitParameters(const SurfaceReconstructionParameters& paramet
   return fit;
 }
 
-/// Point estimation, pruning, Cocone and manifold extraction at one length unit (the
-/// centres fitted to the samples first when Fit.FitCentres, with sampleTree); progress
-/// runs from begin to end.
+/// The warning of an output that is not a closed, consistently oriented 2-manifold.
 std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result)
 {
   return "the output is not a closed 2-manifold (" + std::to_string(result.Topology.BoundaryEdges) +
@@ -417,7 +415,6 @@ void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samp
   // Debris of the repair: open pieces of under 20 triangles (a closed piece of a surface
   // whose feature size is the unit has far more).
   constexpr std::size_t smallestPiece = 20;
-  const std::string openBefore = OpenSurfaceWarning(result); // replaced below
   std::vector<std::uint32_t> copyOf;
   auto makeManifold = [&] {
     const std::size_t before = surface.Points.size();
@@ -457,18 +454,15 @@ void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samp
   result.SurfaceCenter = std::move(centers);
   result.SurfaceNormals = VertexNormals(surface);
   result.Topology = AnalyzeTopology(surface.Triangles);
-  result.Warnings.erase(
-    std::remove(result.Warnings.begin(), result.Warnings.end(), openBefore), result.Warnings.end());
   result.Warnings.push_back("the extraction was repaired: " + std::to_string(result.Cocone.RemovedUnsupported) +
     " triangles removed where no samples lie, " + std::to_string(result.Cocone.RemovedNonManifold) +
     " at non-manifold edges, " + std::to_string(result.Cocone.HolesFilled) +
     " holes closed (RepairSurface)");
-  if (!result.Topology.IsClosedManifold())
-  {
-    result.Warnings.push_back(OpenSurfaceWarning(result));
-  }
 }
 
+/// Point estimation, pruning, Cocone and manifold extraction at one length unit (the
+/// centres fitted to the samples first when Fit.FitCentres, with sampleTree); progress
+/// runs from begin to end.
 SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const KdTree<3>* sampleTree,
   const SurfaceReconstructionParameters& parameters, double unit, const ProgressCallback& outer,
   double begin, double end)
@@ -584,10 +578,6 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
           " Cocone candidates, all deleted at sharp or boundary edges): a sample of an open "
           "surface? Boundaries are not reconstructed (the thesis assumes closed surfaces)");
   }
-  else if (!result.Topology.IsClosedManifold() || result.Cocone.OrientationConflicts > 0)
-  {
-    result.Warnings.push_back(OpenSurfaceWarning(result));
-  }
   return result;
 }
 } // namespace
@@ -656,8 +646,6 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   if (fit && !result.Surface.Triangles.empty())
   {
-    // The subdivision splits boundary edges too: the warning must count the output's.
-    const std::string openBefore = OpenSurfaceWarning(result);
     std::vector<FitVertex> vertices;
     for (const std::uint32_t i : result.SurfaceCenter)
     {
@@ -686,7 +674,12 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       }
     }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);
-    std::replace(result.Warnings.begin(), result.Warnings.end(), openBefore, OpenSurfaceWarning(result));
+  }
+  // Once, from the output's topology: the repair and the fit's subdivision (which splits
+  // boundary edges too) change it.
+  if (!result.Surface.Triangles.empty() && !IsClosed(result))
+  {
+    result.Warnings.push_back(OpenSurfaceWarning(result));
   }
   if (outerProgress && !outerProgress(1.0))
   {
