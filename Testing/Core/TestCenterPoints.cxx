@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "CenterPoints/CenterPointEstimator.h"
+#include "CenterPoints/EstimatorDriver.h"
 #include "CenterPoints/Pruning.h"
 #include "NoisyCurveSamples.h"
 
@@ -7,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 using namespace faithful;
 namespace samples = faithful::testing;
@@ -138,6 +140,31 @@ TEST(CenterPoints, CentreIsWithinHalfTheCoarseStripOfItsSample)
       tightest = std::max(tightest, half > 0.0 ? offset / half : 0.0);
     }
     EXPECT_GT(tightest, 0.5) << "delta " << delta << ": the bound is far from every offset";
+  }
+}
+
+// The bucketed selection of the k-th nearest radius is nth_element's, at every rank: with
+// ties, with values at both ends of the range, below and above the bucket threshold.
+TEST(CenterPoints, KthSmallestIsNthElement)
+{
+  std::mt19937 random(11);
+  for (const std::size_t size : { 1u, 10u, 48u, 49u, 120u, 1000u })
+  {
+    std::uniform_real_distribution<double> uniform(0.25, 4.0);
+    std::vector<double> values(size);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      values[i] = i % 7 == 3 ? 1.0 : uniform(random); // ties
+    }
+    values[0] = 0.25;
+    values[size - 1] = 4.0;
+    for (std::size_t rank = 0; rank < size; ++rank)
+    {
+      std::vector<double> expected = values;
+      std::nth_element(expected.begin(), expected.begin() + rank, expected.end());
+      std::vector<double> selected = values;
+      ASSERT_EQ(detail::KthSmallest(selected, rank, 0.25, 4.0), expected[rank]) << size << " " << rank;
+    }
   }
 }
 

@@ -203,32 +203,30 @@ TEST(HullTree2, SquaredDistancesWithinAreTheScansAndTheirKthIsExact)
   }
 }
 
-// The annulus split of SquaredDistancesWithin: the inner count plus the outer distances
-// are that query's distances, split at rIn, so that every k-th beyond the count is the
-// same value.
-TEST(HullTree2, SquaredDistancesInAnnulusSplitTheDiskAtTheInnerRadius)
+// PointsWithin gives the points SquaredDistancesWithin measures: the same disk, so that
+// the k-th nearest radius may be taken from a superset kept between queries.
+TEST(HullTree2, PointsWithinAreThePointsOfTheDistances)
 {
   const PointList<2> points = BandAndScatter(20000, 2000, 5);
   const HullTree2 tree(points);
   std::mt19937 random(7);
   std::uniform_real_distribution<double> angle(0.0, 3.14159265358979323846);
-  std::vector<double> all, outer;
+  std::vector<double> distances, fromPoints;
+  PointList<2> near;
   for (int query = 0; query < 20; ++query)
   {
     const Vec2 c = Direction(angle(random));
-    const double rOut = 0.005 + 0.01 * query;
-    const double rIn = rOut * (query % 2 ? 0.99 : 0.5);
-    tree.SquaredDistancesWithin(c, rOut, all);
-    const std::uint32_t inner = tree.SquaredDistancesInAnnulus(c, rIn, rOut, outer);
-    ASSERT_EQ(inner + outer.size(), all.size()) << query;
-    std::sort(all.begin(), all.end());
-    std::sort(outer.begin(), outer.end());
-    EXPECT_TRUE(inner == 0 || all[inner - 1] <= rIn * rIn) << query;
-    for (std::size_t i = 0; i < outer.size(); ++i)
+    const double r = 0.005 + 0.01 * query;
+    tree.SquaredDistancesWithin(c, r, distances);
+    tree.PointsWithin(c, r, near);
+    fromPoints.clear();
+    for (const Vec2& p : near)
     {
-      ASSERT_EQ(outer[i], all[inner + i]) << query << " " << i;
-      ASSERT_GT(outer[i], rIn * rIn) << query << " " << i;
+      fromPoints.push_back((p - c).squaredNorm());
     }
-    EXPECT_GT(inner, 0u) << query << ": nothing inside the inner disk";
+    std::sort(distances.begin(), distances.end());
+    std::sort(fromPoints.begin(), fromPoints.end());
+    ASSERT_EQ(fromPoints, distances) << query;
+    EXPECT_GT(near.size(), 10u) << query;
   }
 }

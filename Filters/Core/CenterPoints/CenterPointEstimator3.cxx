@@ -60,20 +60,24 @@ struct NeighbourhoodIndex<3>
       offsets.push_back(this->Samples[i] - center);
     }
   }
+  /// The samples within radius of center.
+  void PointsWithin(const Vec3& center, double radius, PointList<3>& points) const
+  {
+    struct Buffers
+    {
+      std::vector<std::uint32_t> Ids;
+    };
+    std::vector<std::uint32_t>& ids = ThreadLocal<Buffers>().Ids;
+    this->Tree.WithinRadius(center, radius, ids);
+    points.clear();
+    for (const std::uint32_t i : ids)
+    {
+      points.push_back(this->Samples[i]);
+    }
+  }
   void SquaredDistancesWithin(const Vec3& q, double radius, std::vector<double>& squaredDistances) const
   {
     this->Tree.SquaredDistancesWithin(q, radius, squaredDistances);
-  }
-  /// HullTree2::SquaredDistancesInAnnulus's contract, from the plain search.
-  std::uint32_t SquaredDistancesInAnnulus(const Vec3& q, double rIn, double rOut, std::vector<double>& squaredDistances) const
-  {
-    this->Tree.SquaredDistancesWithin(q, rOut, squaredDistances);
-    const double in2 = rIn * rIn;
-    const auto outer = std::partition(
-      squaredDistances.begin(), squaredDistances.end(), [in2](double d2) { return d2 > in2; });
-    const auto inner = static_cast<std::uint32_t>(squaredDistances.end() - outer);
-    squaredDistances.erase(outer, squaredDistances.end());
-    return inner;
   }
   const PointList<3>& Samples;
   const KdTree<3>& Tree; ///< the driver's, over the same samples

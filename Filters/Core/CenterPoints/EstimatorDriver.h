@@ -15,6 +15,9 @@
 #include "Common/ThreadLocal.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 #include <future>
 #include <limits>
@@ -35,8 +38,8 @@ struct Slab
 };
 
 /// The dimension's search structure over the samples (2D: HullTree2), which also answers
-/// SquaredDistancesWithin(q, r, out) and SquaredDistancesInAnnulus(q, rIn, rOut, out) for
-/// the k-th nearest radius.
+/// SquaredDistancesWithin(q, r, out) and PointsWithin(q, r, out) for the k-th nearest
+/// radius.
 template <int D>
 struct NeighbourhoodIndex;
 
@@ -75,7 +78,68 @@ struct SparseSample
   std::size_t Stride;
   PointList<D> Points;
   std::unique_ptr<KdTree<D>> Tree;
+  /// Tells these structures from any earlier ones at the same addresses: KthNearestDistance
+  /// keeps samples per thread between calls and must not reuse another run's.
+  std::uint64_t Generation = NextGeneration();
+
+private:
+  static std::uint64_t NextGeneration()
+  {
+    static std::atomic<std::uint64_t> counter{ 0 };
+    return ++counter;
+  }
 };
+
+/// The rank-th smallest (0-based) of values, all within [low, high]: counted into buckets
+/// over that range first, so that only one bucket is selected in (a plain nth_element on
+/// ~100 distances mispredicts half its branches). Bucket order is value order (the bucket
+/// index is a monotone function of the value), so the result is nth_element's.
+inline double KthSmallest(std::vector<double>& values, std::size_t rank, double low, double high)
+{
+  constexpr std::size_t buckets = 32;
+  if (values.size() <= 48 || !(high > low))
+  {
+    std::nth_element(values.begin(), values.begin() + rank, values.end());
+    return values[rank];
+  }
+  struct Buffers
+  {
+    std::vector<std::uint8_t> BucketOf;
+    std::vector<double> Chosen;
+  };
+  Buffers& buffers = ThreadLocal<Buffers>();
+  std::vector<std::uint8_t>& bucketOf = buffers.BucketOf;
+  bucketOf.resize(values.size());
+  std::array<std::uint32_t, buckets> count{};
+  const double scale = buckets / (high - low);
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    const double x = std::max(0.0, (values[i] - low) * scale);
+    const auto b = static_cast<std::uint8_t>(std::min<double>(buckets - 1, x));
+    bucketOf[i] = b;
+    ++count[b];
+  }
+  std::size_t chosen = 0;
+  std::size_t below = 0;
+  while (below + count[chosen] <= rank)
+  {
+    below += count[chosen++];
+  }
+  std::vector<double>& members = buffers.Chosen;
+  members.resize(count[chosen]);
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    members[m] = values[i];
+    m += bucketOf[i] == chosen ? 1 : 0;
+    if (m == members.size())
+    {
+      break;
+    }
+  }
+  std::nth_element(members.begin(), members.begin() + (rank - below), members.end());
+  return members[rank - below];
+}
 
 /// Exact distance from q to its k-th nearest sample (q counts when it is a sample).
 /// A k-nearest query with large k costs O(k) per candidate in the tree; instead the
@@ -97,7 +161,17 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
     Vec<D> HintPoint = Vec<D>::Zero();
     double HintRadius = 0.0;
     std::size_t HintK = 0;
+    PointList<D> Near; // every sample within NearRadius of NearCenter
+    Vec<D> NearCenter = Vec<D>::Zero();
+    double NearRadius = -1.0;
+    std::uint64_t NearGeneration = 0;
   };
+  // The radius of the kept samples over the one a query needs (see below). Measured on a
+  // block of 28 650 of 1e6 ellipse samples at noise 0.005, one thread: the coarse stage
+  // 8.6-9.0 us per sample with the index walked at every query, 4.6-7.5 with the kept
+  // samples at any slack from 1.1 to 1.6 (this VM's timings drift); the instructions grow
+  // with the slack (1.3: 358 M, 1.6: 407 M, 2.0: 461 M on 7 000 samples).
+  constexpr double NearSlack = 1.3;
   Buffers& buffers = ThreadLocal<Buffers>();
   std::vector<std::uint32_t>& ids = buffers.Ids;
   std::vector<double>& squaredDistances = buffers.SquaredDistances;
@@ -126,17 +200,50 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
   if (hintTree == &tree && hintK == k && hintRadius > 0.0)
   {
     // The k-th nearest radius is 1-Lipschitz: within offset of the hint's. The samples
-    // nearer than the lower end are counted, not gathered.
+    // nearer than the lower end are counted, the k-th is selected among the others.
     const double offset = (q - hintPoint).norm();
     if (offset <= hintRadius)
     {
-      const std::uint32_t inner = index.SquaredDistancesInAnnulus(
-        q, (hintRadius - offset) * (1.0 - 1e-12), (hintRadius + offset) * (1.0 + 1e-12), squaredDistances);
-      if (inner < k && inner + squaredDistances.size() >= k)
+      const double rIn = (hintRadius - offset) * (1.0 - 1e-12);
+      const double rOut = (hintRadius + offset) * (1.0 + 1e-12);
+      // The samples near the thread's recent queries, kept so that most queries scan an
+      // array instead of walking the index: they must include every sample within rOut of
+      // q (then the k-th of their distances is the k-th of all, the same value).
+      if (buffers.NearGeneration != sparse.Generation
+        || (q - buffers.NearCenter).norm() + rOut > buffers.NearRadius * (1.0 - 1e-9))
       {
-        const auto kth = squaredDistances.begin() + (k - inner - 1);
-        std::nth_element(squaredDistances.begin(), kth, squaredDistances.end());
-        return remember(std::sqrt(*kth));
+        buffers.NearCenter = q;
+        buffers.NearRadius = NearSlack * rOut;
+        buffers.NearGeneration = sparse.Generation;
+        index.PointsWithin(q, buffers.NearRadius, buffers.Near);
+      }
+      const double in2 = rIn * rIn;
+      const double out2 = rOut * rOut * (1.0 + 1e-12);
+      // Branch-free: which side of the radii a sample falls on is a coin toss.
+      squaredDistances.resize(buffers.Near.size());
+      std::size_t inner = 0;
+      std::size_t between = 0;
+      const std::size_t nearCount = buffers.Near.size();
+      const double* near = buffers.Near.data()->data();
+      double* distances = squaredDistances.data();
+      for (std::size_t i = 0; i < nearCount; ++i)
+      {
+        double d2 = 0.0; // summed as the index sums (the same value to the bit)
+        for (int d = 0; d < D; ++d)
+        {
+          const double e = near[D * i + d] - q[d];
+          d2 += e * e;
+        }
+        const bool isInner = d2 <= in2;
+        const bool isOuter = d2 > out2;
+        inner += static_cast<std::size_t>(isInner);
+        distances[between] = d2;
+        between += static_cast<std::size_t>(!(isInner | isOuter));
+      }
+      squaredDistances.resize(between);
+      if (inner < k && inner + between >= k)
+      {
+        return remember(std::sqrt(KthSmallest(squaredDistances, k - inner - 1, in2, out2)));
       }
     }
   }

@@ -304,6 +304,15 @@ void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, dou
   out.insert(out.end(), hulls.begin(), hulls.end());
 }
 
+void HullTree2::PointsWithin(const Vec2& c, double r, PointList<2>& out) const
+{
+  out.clear();
+  this->Walk(
+    c, r, [](const Node&) { return Region::Inside; }, [](const Vec2&) { return true; },
+    [&](const Node& node) { out.insert(out.end(), this->Sorted.begin() + node.Begin, this->Sorted.begin() + node.End); },
+    [&](const Vec2& p) { out.push_back(p); });
+}
+
 void HullTree2::SquaredDistancesWithin(const Vec2& c, double r, std::vector<double>& out) const
 {
   out.clear();
@@ -316,53 +325,6 @@ void HullTree2::SquaredDistancesWithin(const Vec2& c, double r, std::vector<doub
       }
     },
     [&](const Vec2& p) { out.push_back((p - c).squaredNorm()); });
-}
-
-std::uint32_t HullTree2::SquaredDistancesInAnnulus(
-  const Vec2& c, double rIn, double rOut, std::vector<double>& out) const
-{
-  out.clear();
-  std::uint32_t inner = 0;
-  const double in2 = rIn * rIn;
-  const double out2 = rOut * rOut * (1.0 + 1e-12); // as Walk's
-  auto offer = [&](double d2) {
-    if (d2 <= in2)
-    {
-      ++inner;
-    }
-    else
-    {
-      out.push_back(d2);
-    }
-  };
-  // The points SquaredDistancesWithin(c, rOut) gives: those of the nodes inside the outer
-  // disk without a test, those of the other leaves that pass it.
-  this->VisitNodes(
-    c, rOut, [](const Node&) { return Region::Inside; },
-    [&](const Node& node) {
-      // Every point's computed squared distance is then at most in2: the margin covers its
-      // rounding.
-      if (BoxFarthest2(c, node.Low, node.High) <= in2 * (1.0 - 1e-12))
-      {
-        inner += node.End - node.Begin;
-        return;
-      }
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
-      {
-        offer((this->Sorted[i] - c).squaredNorm());
-      }
-    },
-    [&](const Node& node) {
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
-      {
-        const double d2 = (this->Sorted[i] - c).squaredNorm();
-        if (d2 <= out2)
-        {
-          offer(d2);
-        }
-      }
-    });
-  return inner;
 }
 
 std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
