@@ -44,71 +44,36 @@ struct NeighbourhoodIndex<2> : HullTree2
 
 namespace
 {
-/// The convex hull of `points` (reordered), counterclockwise from the lexicographically
-/// smallest point, without collinear points: what CGAL::convex_hull_2 returns, by
-/// Andrew's monotone chain with CGAL's exact orientation predicate. For a few points:
-/// CGAL's Akl–Toussaint allocates its regions on every call (~19 000 instructions per hull
-/// of ~100 points).
-void MonotoneChainHull(std::vector<Kernel::Point_2>& points, std::vector<Kernel::Point_2>& hull)
-{
-  hull.clear();
-  std::sort(points.begin(), points.end(), [](const Kernel::Point_2& a, const Kernel::Point_2& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  points.erase(std::unique(points.begin(), points.end()), points.end());
-  if (points.size() < 3)
-  {
-    hull.assign(points.begin(), points.end());
-    return;
-  }
-  const auto orientation = Kernel().orientation_2_object();
-  auto turnsLeft = [&](const Kernel::Point_2& p) {
-    return orientation(hull[hull.size() - 2], hull.back(), p) == CGAL::LEFT_TURN;
-  };
-  for (const Kernel::Point_2& p : points) // the lower chain, left to right
-  {
-    while (hull.size() >= 2 && !turnsLeft(p))
-    {
-      hull.pop_back();
-    }
-    hull.push_back(p);
-  }
-  const std::size_t lower = hull.size();
-  for (auto p = points.rbegin() + 1; p != points.rend(); ++p) // the upper chain, back
-  {
-    while (hull.size() > lower && !turnsLeft(*p))
-    {
-      hull.pop_back();
-    }
-    hull.push_back(*p);
-  }
-  hull.pop_back(); // the first point, reached again
-}
-
-/// Minimum-width strip of the hull of `candidates` (CGAL, exact predicates: rotating
-/// calipers); the hull into `hull`.
-Slab<2> StripOfHull(const PointList<2>& candidates, std::vector<Kernel::Point_2>& hull)
+/// Minimum-width strip of the hull of `candidates` (reordered; CGAL, exact predicates:
+/// rotating calipers); the hull into `hull`.
+Slab<2> StripOfHull(PointList<2>& candidates, std::vector<Kernel::Point_2>& hull)
 {
   struct Buffers
   {
     std::vector<Kernel::Point_2> Input;
+    PointList<2> Chain;
   };
-  std::vector<Kernel::Point_2>& input = ThreadLocal<Buffers>().Input;
-  input.clear();
+  Buffers& buffers = ThreadLocal<Buffers>();
   hull.clear();
-  for (const Vec2& p : candidates)
+  if (candidates.size() <= 128)
   {
-    input.emplace_back(p.x(), p.y());
-  }
-  if (input.size() <= 128)
-  {
-    MonotoneChainHull(input, hull);
+    ConvexHull2(candidates, buffers.Chain);
+    for (const Vec2& p : buffers.Chain)
+    {
+      hull.emplace_back(p.x(), p.y());
+    }
   }
   else
   {
     // Akl–Toussaint first drops the points inside the quadrilateral of the extremes: on
     // the large candidate sets of a disk that falls back to its whole hull, less work than
     // sorting them all (measured: the chain alone +2.7% instructions at noise 0.02).
+    std::vector<Kernel::Point_2>& input = buffers.Input;
+    input.clear();
+    for (const Vec2& p : candidates)
+    {
+      input.emplace_back(p.x(), p.y());
+    }
     CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
   }
   Slab<2> slab;

@@ -3,7 +3,6 @@
 #include "Common/ThreadLocal.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
 #include <array>
@@ -38,64 +37,111 @@ inline void BoxRange(const Vec2& c, const Vec2& a, const Vec2& low, const Vec2& 
 }
 } // namespace
 
+void ConvexHull2(PointList<2>& points, PointList<2>& hull)
+{
+  hull.clear();
+  std::sort(points.begin(), points.end(),
+    [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3)
+  {
+    hull.assign(points.begin(), points.end());
+    return;
+  }
+  const auto orientation = Kernel().orientation_2_object();
+  auto turnsLeft = [&](const Vec2& p) {
+    const Vec2& a = hull[hull.size() - 2];
+    const Vec2& b = hull.back();
+    return orientation(Kernel::Point_2(a.x(), a.y()), Kernel::Point_2(b.x(), b.y()), Kernel::Point_2(p.x(), p.y()))
+      == CGAL::LEFT_TURN;
+  };
+  for (const Vec2& p : points) // the lower chain, left to right
+  {
+    while (hull.size() >= 2 && !turnsLeft(p))
+    {
+      hull.pop_back();
+    }
+    hull.push_back(p);
+  }
+  const std::size_t lower = hull.size();
+  for (auto p = points.rbegin() + 1; p != points.rend(); ++p) // the upper chain, back
+  {
+    while (hull.size() > lower && !turnsLeft(*p))
+    {
+      hull.pop_back();
+    }
+    hull.push_back(*p);
+  }
+  hull.pop_back(); // the first point, reached again
+}
+
 HullTree2::HullTree2(const PointList<2>& points, std::uint32_t leafSize)
   : Points(points)
   , LeafSize(std::max<std::uint32_t>(2, leafSize))
 {
-  this->Order.resize(points.size());
-  std::iota(this->Order.begin(), this->Order.end(), 0u);
+  // The build partitions the points themselves, with their ids, so that a node's points
+  // are contiguous (partitioning ids into the input costs a cache miss per point read: at
+  // 1e6 samples in random order the build took 0.8 s, mostly there). The same
+  // comparisons on the same keys in the same order: the tree of the ids.
+  this->Work.resize(points.size());
+  for (std::uint32_t i = 0; i < points.size(); ++i)
+  {
+    this->Work[i] = { points[i], i };
+  }
   this->Nodes.reserve(2 * points.size() / this->LeafSize + 2);
   if (!points.empty())
   {
     this->Build(0, static_cast<std::uint32_t>(points.size()));
   }
-  // The points again in tree order: a leaf's points are contiguous (a full run at 1e6
-  // samples otherwise misses the cache on most points it reads).
+  this->Order.resize(points.size());
   this->Sorted.resize(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    this->Sorted[i] = points[this->Order[i]];
+    this->Order[i] = this->Work[i].Id;
+    this->Sorted[i] = this->Work[i].Point;
   }
+  this->Work = {};
+  this->HullInput = {};
+  this->HullOutput = {};
 }
 
 std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
 {
   const std::int32_t index = static_cast<std::int32_t>(this->Nodes.size());
   this->Nodes.emplace_back();
-  Vec2 low = this->Points[this->Order[begin]];
+  Vec2 low = this->Work[begin].Point;
   Vec2 high = low;
   for (std::uint32_t i = begin; i < end; ++i)
   {
-    low = low.cwiseMin(this->Points[this->Order[i]]);
-    high = high.cwiseMax(this->Points[this->Order[i]]);
+    low = low.cwiseMin(this->Work[i].Point);
+    high = high.cwiseMax(this->Work[i].Point);
   }
   std::int32_t left = -1, right = -1;
-  std::vector<Kernel::Point_2> input;
+  PointList<2>& input = this->HullInput;
+  input.clear();
   if (end - begin > this->LeafSize)
   {
     const std::uint32_t middle = SplitAtMedian<2>(
-      this->Order, begin, end, low, high, [&](std::uint32_t k) -> const Vec2& { return this->Points[k]; });
+      this->Work, begin, end, low, high, [](const WorkPoint& w) -> const Vec2& { return w.Point; });
     left = this->Build(begin, middle);
     right = this->Build(middle, end);
-    // The hull of a node is the hull of its children's hulls.
+    // The hull of a node is the hull of its children's hulls (input is filled only now:
+    // the children's builds use it too).
+    input.clear();
     for (const std::int32_t child : { left, right })
     {
-      for (std::uint32_t h = this->Nodes[child].HullBegin; h < this->Nodes[child].HullEnd; ++h)
-      {
-        input.emplace_back(this->Hulls[h].x(), this->Hulls[h].y());
-      }
+      input.insert(input.end(), this->Hulls.begin() + this->Nodes[child].HullBegin,
+        this->Hulls.begin() + this->Nodes[child].HullEnd);
     }
   }
   else
   {
     for (std::uint32_t i = begin; i < end; ++i)
     {
-      const Vec2& p = this->Points[this->Order[i]];
-      input.emplace_back(p.x(), p.y());
+      input.push_back(this->Work[i].Point);
     }
   }
-  std::vector<Kernel::Point_2> hull;
-  CGAL::convex_hull_2(input.begin(), input.end(), std::back_inserter(hull));
+  ConvexHull2(input, this->HullOutput);
   Node& node = this->Nodes[index];
   node.Low = low;
   node.High = high;
@@ -104,11 +150,8 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
   node.Left = left;
   node.Right = right;
   node.HullBegin = static_cast<std::uint32_t>(this->Hulls.size());
-  for (const auto& p : hull)
-  {
-    this->Hulls.emplace_back(p.x(), p.y());
-  }
-  this->Nodes[index].HullEnd = static_cast<std::uint32_t>(this->Hulls.size());
+  this->Hulls.insert(this->Hulls.end(), this->HullOutput.begin(), this->HullOutput.end());
+  node.HullEnd = static_cast<std::uint32_t>(this->Hulls.size());
   return index;
 }
 

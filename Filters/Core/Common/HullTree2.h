@@ -19,6 +19,13 @@
 
 namespace faithful
 {
+/// The convex hull of points (which it sorts and deduplicates), counterclockwise from the
+/// lexicographically smallest point, without collinear points: the sequence
+/// CGAL::convex_hull_2 returns, by Andrew's monotone chain with CGAL's exact orientation
+/// predicate. For a few points, cheaper than CGAL's Akl–Toussaint, which allocates its
+/// regions on every call (~19 000 instructions per hull of ~100 points).
+void ConvexHull2(PointList<2>& points, PointList<2>& hull);
+
 class HullTree2
 {
 public:
@@ -93,8 +100,15 @@ private:
   void Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains, Inside&& inside,
     Point&& point) const;
 
+  struct WorkPoint
+  {
+    Vec2 Point;
+    std::uint32_t Id;
+  };
   const PointList<2>& Points;
   std::uint32_t LeafSize;
+  std::vector<WorkPoint> Work; // during the build only
+  PointList<2> HullInput, HullOutput; // the same
   std::vector<std::uint32_t> Order;
   PointList<2> Sorted; // Points[Order[i]]
   std::vector<Node> Nodes;
