@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 
 using namespace faithful;
@@ -165,6 +166,41 @@ TEST(CenterPoints, KthSmallestIsNthElement)
       std::vector<double> selected = values;
       ASSERT_EQ(detail::KthSmallest(selected, rank, 0.25, 4.0), expected[rank]) << size << " " << rank;
     }
+  }
+}
+
+// The buffers a thread keeps between calls (the last strip's hull, the samples near the
+// last k-nearest query) belong to one estimator: another one, built after the first is
+// destroyed (usually at the same address), must give what it gives after an unrelated
+// run. The second sample set is the first translated so that its first sample in Morton
+// order lies where the first set's last one was: the first set's last hull lies in the
+// second's first disk.
+TEST(CenterPoints, EstimateDoesNotDependOnAnEarlierEstimator)
+{
+  const samples::CurveSet curves(std::vector<samples::ParametricCurve>{ samples::Ellipse(Vec2(0, 0), 2.0, 1.0) });
+  const PointList<2> first = curves.Sample(20000, 0.005, 1);
+  std::vector<std::uint32_t> ids(first.size());
+  std::iota(ids.begin(), ids.end(), 0u);
+  const std::vector<std::uint32_t> order = detail::MortonOrder(first, ids);
+  PointList<2> second = first;
+  PointList<2> unrelated = first;
+  for (std::size_t i = 0; i < first.size(); ++i)
+  {
+    second[i] += first[order.back()] - first[order.front()];
+    unrelated[i] += Vec2(100.0, 100.0);
+  }
+  CenterPointParameters parameters;
+  parameters.Threads = 1; // the calling thread's buffers are the ones kept
+  EstimateCenterPoints<2>(unrelated, parameters);
+  const std::vector<CenterPoint<2>> clean = EstimateCenterPoints<2>(second, parameters);
+  EstimateCenterPoints<2>(first, parameters);
+  const std::vector<CenterPoint<2>> after = EstimateCenterPoints<2>(second, parameters);
+  ASSERT_EQ(after.size(), clean.size());
+  for (std::size_t i = 0; i < clean.size(); ++i)
+  {
+    ASSERT_EQ(after[i].Center, clean[i].Center) << i;
+    ASSERT_EQ(after[i].CoarseWidth, clean[i].CoarseWidth) << i;
+    ASSERT_EQ(after[i].InitialRadius, clean[i].InitialRadius) << i;
   }
 }
 

@@ -131,25 +131,25 @@ Slab<2> DiskSlab<2>(const NeighbourhoodIndex<2>& index, const Vec2& center, doub
     std::vector<Kernel::Point_2> Hull;
     PointList<2> Seeds; // the previous call's hull
     Vec2 PreviousNormal = Vec2::Zero();
-    const NeighbourhoodIndex<2>* PreviousIndex = nullptr;
+    std::uint64_t PreviousIndex = 0; // the Id of the tree the seeds are points of
   };
   Buffers& buffers = ThreadLocal<Buffers>();
   PointList<2>& candidates = buffers.Candidates;
   std::vector<Kernel::Point_2>& hull = buffers.Hull;
   PointList<2>& seeds = buffers.Seeds;
   Vec2& previousNormal = buffers.PreviousNormal;
-  const NeighbourhoodIndex<2>*& previousIndex = buffers.PreviousIndex;
+  std::uint64_t& previousIndex = buffers.PreviousIndex;
   auto remember = [&](const Slab<2>& slab) {
     seeds.clear();
     for (const auto& p : hull)
     {
       seeds.emplace_back(p.x(), p.y());
     }
-    previousIndex = &index;
+    previousIndex = index.Id();
     previousNormal = slab.Valid ? slab.Normal : Vec2::Zero();
     return slab;
   };
-  if (previousIndex == &index && previousNormal.squaredNorm() > 0.5)
+  if (previousIndex == index.Id() && previousNormal.squaredNorm() > 0.5)
   {
     for (const double cone : { coneHalfAngle, wideConeHalfAngle })
     {

@@ -44,6 +44,7 @@ struct NeighbourhoodIndex<3>
     , Trim(std::clamp(parameters.TrimmingFraction, 0.0, 0.5))
   {
   }
+  std::uint64_t Id() const { return this->InstanceId; }
   /// The samples within radius of center, as offsets from center.
   void Ball(const Vec3& center, double radius, PointList<3>& offsets) const
   {
@@ -82,6 +83,7 @@ struct NeighbourhoodIndex<3>
   const PointList<3>& Samples;
   const KdTree<3>& Tree; ///< the driver's, over the same samples
   double Trim;
+  std::uint64_t InstanceId = UniqueId();
 };
 
 namespace

@@ -16,7 +16,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cstdint>
 #include <cmath>
 #include <future>
@@ -39,7 +38,7 @@ struct Slab
 
 /// The dimension's search structure over the samples (2D: HullTree2), which also answers
 /// SquaredDistancesWithin(q, r, out) and PointsWithin(q, r, out) for the k-th nearest
-/// radius.
+/// radius, and Id() (UniqueId) for the buffers kept per thread between calls.
 template <int D>
 struct NeighbourhoodIndex;
 
@@ -78,16 +77,6 @@ struct SparseSample
   std::size_t Stride;
   PointList<D> Points;
   std::unique_ptr<KdTree<D>> Tree;
-  /// Tells these structures from any earlier ones at the same addresses: KthNearestDistance
-  /// keeps samples per thread between calls and must not reuse another run's.
-  std::uint64_t Generation = NextGeneration();
-
-private:
-  static std::uint64_t NextGeneration()
-  {
-    static std::atomic<std::uint64_t> counter{ 0 };
-    return ++counter;
-  }
 };
 
 /// The rank-th smallest (0-based) of values, all within [low, high]: counted into buckets
@@ -164,7 +153,7 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
     PointList<D> Near; // every sample within NearRadius of NearCenter
     Vec<D> NearCenter = Vec<D>::Zero();
     double NearRadius = -1.0;
-    std::uint64_t NearGeneration = 0;
+    std::uint64_t NearIndex = 0; // the Id of the index Near was gathered from
   };
   // The radius of the kept samples over the one a query needs (see below). Measured on a
   // block of 28 650 of 1e6 ellipse samples at noise 0.005, one thread: the coarse stage
@@ -209,12 +198,12 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
       // The samples near the thread's recent queries, kept so that most queries scan an
       // array instead of walking the index: they must include every sample within rOut of
       // q (then the k-th of their distances is the k-th of all, the same value).
-      if (buffers.NearGeneration != sparse.Generation
+      if (buffers.NearIndex != index.Id()
         || (q - buffers.NearCenter).norm() + rOut > buffers.NearRadius * (1.0 - 1e-9))
       {
         buffers.NearCenter = q;
         buffers.NearRadius = NearSlack * rOut;
-        buffers.NearGeneration = sparse.Generation;
+        buffers.NearIndex = index.Id();
         index.PointsWithin(q, buffers.NearRadius, buffers.Near);
       }
       const double in2 = rIn * rIn;

@@ -77,6 +77,7 @@ void ConvexHull2(PointList<2>& points, PointList<2>& hull)
 
 HullTree2::HullTree2(const PointList<2>& points, std::uint32_t leafSize)
   : Points(points)
+  , InstanceId(UniqueId())
   , LeafSize(std::max<std::uint32_t>(2, leafSize))
 {
   // The build partitions the points themselves, with their ids, so that a node's points

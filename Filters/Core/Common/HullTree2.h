@@ -13,6 +13,7 @@
 #pragma once
 
 #include "Common/Geometry.h"
+#include "Common/ThreadLocal.h"
 
 #include <cstdint>
 #include <vector>
@@ -30,6 +31,9 @@ class HullTree2
 {
 public:
   explicit HullTree2(const PointList<2>& points, std::uint32_t leafSize = 16);
+
+  /// Tells this tree from every other one (UniqueId), also one built later at this address.
+  std::uint64_t Id() const { return this->InstanceId; }
 
   /// Points whose convex hull is the convex hull of the points within distance r of c.
   void DiskHullCandidates(const Vec2& c, double r, PointList<2>& out) const;
@@ -106,6 +110,7 @@ private:
     std::uint32_t Id;
   };
   const PointList<2>& Points;
+  std::uint64_t InstanceId;
   std::uint32_t LeafSize;
   std::vector<WorkPoint> Work; // during the build only
   PointList<2> HullInput, HullOutput; // the same
