@@ -39,6 +39,10 @@ target_compile_features(FaithfulCore PUBLIC cxx_std_17)
 # across its own functions): the refinement loops call small functions millions of times.
 if (CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   target_compile_options(FaithfulCore PRIVATE -fno-semantic-interposition)
+  # No fused multiply-adds where the source has a multiply and an add: the k-th nearest
+  # radius must come out the same from the index's sums and from the scans of kept samples
+  # whatever -march a packager passes (GCC contracts by default once FMA is available).
+  target_compile_options(FaithfulCore PRIVATE -ffp-contract=off)
   target_link_options(FaithfulCore PRIVATE -Wl,-Bsymbolic-functions)
 endif ()
 install(TARGETS FaithfulCore EXPORT FaithfulTargets

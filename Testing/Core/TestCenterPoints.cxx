@@ -144,6 +144,43 @@ TEST(CenterPoints, CentreIsWithinHalfTheCoarseStripOfItsSample)
   }
 }
 
+// The radius of initial(s) comes from the exact k-th nearest distance: the thread's kept
+// samples and its Lipschitz hint must give a scan's value to the bit, also next to
+// outliers (a far sample's large radius fills the kept samples wide, the next queries
+// reuse or refill them) and in a dense cluster.
+TEST(CenterPoints, InitialRadiusIsTheExactKthNearestDistance)
+{
+  const samples::CurveSet curves(std::vector<samples::ParametricCurve>{ samples::Ellipse(Vec2(0, 0), 2.0, 1.0) });
+  PointList<2> points = curves.Sample(3000, 0.005, 3);
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> box(-3.0, 3.0);
+  for (int i = 0; i < 30; ++i)
+  {
+    points.emplace_back(box(random), box(random)); // outliers
+  }
+  for (int i = 0; i < 300; ++i)
+  {
+    points.emplace_back(1e-4 * box(random), 1.0 + 1e-4 * box(random)); // a dense cluster on the curve
+  }
+  CenterPointParameters parameters;
+  parameters.FeatureSize = 0.7;
+  parameters.Threads = 1;
+  const std::vector<CenterPoint<2>> centers = EstimateCenterPoints<2>(points, parameters);
+  const std::size_t k = std::min(points.size(), InitialNeighbourCount(points.size(), 2, parameters.Omega));
+  std::vector<double> d2(points.size());
+  for (std::size_t s = 0; s < points.size(); ++s)
+  {
+    for (std::size_t j = 0; j < points.size(); ++j)
+    {
+      d2[j] = (points[j] - points[s]).squaredNorm();
+    }
+    std::nth_element(d2.begin(), d2.begin() + (k - 1), d2.end());
+    const double unit = parameters.FeatureSize;
+    const double expected = unit * std::sqrt(std::sqrt(d2[k - 1]) / unit); // InitialRadius<2>, in input units
+    ASSERT_EQ(centers[s].InitialRadius, expected) << s;
+  }
+}
+
 // The bucketed selection of the k-th nearest radius is nth_element's, at every rank: with
 // ties, with values at both ends of the range, below and above the bucket threshold.
 TEST(CenterPoints, KthSmallestIsNthElement)
@@ -164,7 +201,7 @@ TEST(CenterPoints, KthSmallestIsNthElement)
       std::vector<double> expected = values;
       std::nth_element(expected.begin(), expected.begin() + rank, expected.end());
       std::vector<double> selected = values;
-      ASSERT_EQ(detail::KthSmallest(selected, rank, 0.25, 4.0), expected[rank]) << size << " " << rank;
+      ASSERT_EQ(detail::KthSmallest(selected.data(), selected.size(), rank, 0.25, 4.0), expected[rank]) << size << " " << rank;
     }
   }
 }

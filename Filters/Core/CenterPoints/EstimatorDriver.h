@@ -83,12 +83,12 @@ struct SparseSample
 /// over that range first, so that only one bucket is selected in (a plain nth_element on
 /// ~100 distances mispredicts half its branches). Bucket order is value order (the bucket
 /// index is a monotone function of the value), so the result is nth_element's.
-inline double KthSmallest(std::vector<double>& values, std::size_t rank, double low, double high)
+inline double KthSmallest(double* values, std::size_t size, std::size_t rank, double low, double high)
 {
   constexpr std::size_t buckets = 32;
-  if (values.size() <= 48 || !(high > low))
+  if (size <= 48 || !(high > low))
   {
-    std::nth_element(values.begin(), values.begin() + rank, values.end());
+    std::nth_element(values, values + rank, values + size);
     return values[rank];
   }
   struct Buffers
@@ -98,10 +98,13 @@ inline double KthSmallest(std::vector<double>& values, std::size_t rank, double 
   };
   Buffers& buffers = ThreadLocal<Buffers>();
   std::vector<std::uint8_t>& bucketOf = buffers.BucketOf;
-  bucketOf.resize(values.size());
+  if (bucketOf.size() < size)
+  {
+    bucketOf.resize(size);
+  }
   std::array<std::uint32_t, buckets> count{};
   const double scale = buckets / (high - low);
-  for (std::size_t i = 0; i < values.size(); ++i)
+  for (std::size_t i = 0; i < size; ++i)
   {
     const double x = std::max(0.0, (values[i] - low) * scale);
     const auto b = static_cast<std::uint8_t>(std::min<double>(buckets - 1, x));
@@ -117,7 +120,7 @@ inline double KthSmallest(std::vector<double>& values, std::size_t rank, double 
   std::vector<double>& members = buffers.Chosen;
   members.resize(count[chosen]);
   std::size_t m = 0;
-  for (std::size_t i = 0; i < values.size(); ++i)
+  for (std::size_t i = 0; i < size; ++i)
   {
     members[m] = values[i];
     m += bucketOf[i] == chosen ? 1 : 0;
@@ -146,7 +149,7 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
   {
     std::vector<std::uint32_t> Ids;
     std::vector<double> SquaredDistances;
-    const KdTree<D>* HintTree = nullptr;
+    std::uint64_t HintIndex = 0; // the Id of the index the hint was found in
     Vec<D> HintPoint = Vec<D>::Zero();
     double HintRadius = 0.0;
     std::size_t HintK = 0;
@@ -158,18 +161,20 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
   // The radius of the kept samples over the one a query needs (see below). Measured on a
   // block of 28 650 of 1e6 ellipse samples at noise 0.005, one thread: the coarse stage
   // 8.6-9.0 us per sample with the index walked at every query, 4.6-7.5 with the kept
-  // samples at any slack from 1.1 to 1.6 (this VM's timings drift); the instructions grow
-  // with the slack (1.3: 358 M, 1.6: 407 M, 2.0: 461 M on 7 000 samples).
-  constexpr double NearSlack = 1.3;
+  // samples at any slack from 1.1 to 1.6 (this VM's timings drift). Instructions of the
+  // coarse stage on 7 098 of those samples: 292 M at 1.05 (a refill every 3.9 queries,
+  // 413 samples kept), 296 M at 1.1 (every 5.8, 476), 309 M at 1.2, 321 M at 1.3 (every
+  // 14, 682); the refills walk the tree, which misses the cache more than the scans.
+  constexpr double NearSlack = 1.1;
   Buffers& buffers = ThreadLocal<Buffers>();
   std::vector<std::uint32_t>& ids = buffers.Ids;
   std::vector<double>& squaredDistances = buffers.SquaredDistances;
-  const KdTree<D>*& hintTree = buffers.HintTree;
+  std::uint64_t& hintIndex = buffers.HintIndex;
   Vec<D>& hintPoint = buffers.HintPoint;
   double& hintRadius = buffers.HintRadius;
   std::size_t& hintK = buffers.HintK;
   auto remember = [&](double radius) {
-    hintTree = &tree;
+    hintIndex = index.Id();
     hintPoint = q;
     hintRadius = radius;
     hintK = k;
@@ -186,7 +191,7 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
     std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
     return std::sqrt(squaredDistances[k - 1]);
   };
-  if (hintTree == &tree && hintK == k && hintRadius > 0.0)
+  if (hintIndex == index.Id() && hintK == k && hintRadius > 0.0)
   {
     // The k-th nearest radius is 1-Lipschitz: within offset of the hint's. The samples
     // nearer than the lower end are counted, the k-th is selected among the others.
@@ -197,23 +202,32 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
       const double rOut = (hintRadius + offset) * (1.0 + 1e-12);
       // The samples near the thread's recent queries, kept so that most queries scan an
       // array instead of walking the index: they must include every sample within rOut of
-      // q (then the k-th of their distances is the k-th of all, the same value).
+      // q (then the k-th of their distances is the k-th of all, the same value). Refilled
+      // also when they reach much farther than needed (after an outlier's large radius),
+      // so that a query never scans far more than its own disk.
       if (buffers.NearIndex != index.Id()
-        || (q - buffers.NearCenter).norm() + rOut > buffers.NearRadius * (1.0 - 1e-9))
+        || !((q - buffers.NearCenter).norm() + rOut <= buffers.NearRadius * (1.0 - 1e-9))
+        || buffers.NearRadius > 2.0 * NearSlack * rOut)
       {
+        buffers.NearIndex = 0; // until the refill is complete (it may throw bad_alloc)
         buffers.NearCenter = q;
         buffers.NearRadius = NearSlack * rOut;
-        buffers.NearIndex = index.Id();
         index.PointsWithin(q, buffers.NearRadius, buffers.Near);
+        buffers.NearIndex = index.Id();
       }
       const double in2 = rIn * rIn;
       const double out2 = rOut * rOut * (1.0 + 1e-12);
       // Branch-free: which side of the radii a sample falls on is a coin toss.
-      squaredDistances.resize(buffers.Near.size());
+      // Grown only: resizing down and up again would zero the new elements every query.
+      if (squaredDistances.size() < buffers.Near.size())
+      {
+        squaredDistances.resize(buffers.Near.size());
+      }
       std::size_t inner = 0;
       std::size_t between = 0;
       const std::size_t nearCount = buffers.Near.size();
-      const double* near = buffers.Near.data()->data();
+      static_assert(sizeof(Vec<D>) == D * sizeof(double), "the kept samples are read as D doubles each");
+      const double* near = reinterpret_cast<const double*>(buffers.Near.data());
       double* distances = squaredDistances.data();
       for (std::size_t i = 0; i < nearCount; ++i)
       {
@@ -224,15 +238,14 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
           d2 += e * e;
         }
         const bool isInner = d2 <= in2;
-        const bool isOuter = d2 > out2;
+        const bool isOuter = !(d2 <= out2); // NaN too
         inner += static_cast<std::size_t>(isInner);
         distances[between] = d2;
         between += static_cast<std::size_t>(!(isInner | isOuter));
       }
-      squaredDistances.resize(between);
       if (inner < k && inner + between >= k)
       {
-        return remember(std::sqrt(KthSmallest(squaredDistances, k - inner - 1, in2, out2)));
+        return remember(std::sqrt(KthSmallest(distances, between, k - inner - 1, in2, out2)));
       }
     }
   }

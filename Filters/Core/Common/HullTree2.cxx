@@ -10,6 +10,7 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
+#include <cstdlib>
 
 namespace faithful
 {
@@ -76,32 +77,19 @@ void ConvexHull2(PointList<2>& points, PointList<2>& hull)
 }
 
 HullTree2::HullTree2(const PointList<2>& points, std::uint32_t leafSize)
-  : Points(points)
-  , InstanceId(UniqueId())
+  : InstanceId(UniqueId())
   , LeafSize(std::max<std::uint32_t>(2, leafSize))
+  // The build partitions a copy of the points itself, so that a node's points are
+  // contiguous (partitioning ids into the input cost a cache miss per point read: at 1e6
+  // samples in random order the build took 0.8 s, mostly there). The same comparisons on
+  // the same keys in the same order as over ids: the same tree.
+  , Sorted(points)
 {
-  // The build partitions the points themselves, with their ids, so that a node's points
-  // are contiguous (partitioning ids into the input costs a cache miss per point read: at
-  // 1e6 samples in random order the build took 0.8 s, mostly there). The same
-  // comparisons on the same keys in the same order: the tree of the ids.
-  this->Work.resize(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i)
-  {
-    this->Work[i] = { points[i], i };
-  }
   this->Nodes.reserve(2 * points.size() / this->LeafSize + 2);
   if (!points.empty())
   {
     this->Build(0, static_cast<std::uint32_t>(points.size()));
   }
-  this->Order.resize(points.size());
-  this->Sorted.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    this->Order[i] = this->Work[i].Id;
-    this->Sorted[i] = this->Work[i].Point;
-  }
-  this->Work = {};
   this->HullInput = {};
   this->HullOutput = {};
 }
@@ -110,12 +98,12 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
 {
   const std::int32_t index = static_cast<std::int32_t>(this->Nodes.size());
   this->Nodes.emplace_back();
-  Vec2 low = this->Work[begin].Point;
+  Vec2 low = this->Sorted[begin];
   Vec2 high = low;
   for (std::uint32_t i = begin; i < end; ++i)
   {
-    low = low.cwiseMin(this->Work[i].Point);
-    high = high.cwiseMax(this->Work[i].Point);
+    low = low.cwiseMin(this->Sorted[i]);
+    high = high.cwiseMax(this->Sorted[i]);
   }
   std::int32_t left = -1, right = -1;
   PointList<2>& input = this->HullInput;
@@ -123,7 +111,7 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
   if (end - begin > this->LeafSize)
   {
     const std::uint32_t middle = SplitAtMedian<2>(
-      this->Work, begin, end, low, high, [](const WorkPoint& w) -> const Vec2& { return w.Point; });
+      this->Sorted, begin, end, low, high, [](const Vec2& p) -> const Vec2& { return p; });
     left = this->Build(begin, middle);
     right = this->Build(middle, end);
     // The hull of a node is the hull of its children's hulls (input is filled only now:
@@ -139,7 +127,7 @@ std::int32_t HullTree2::Build(std::uint32_t begin, std::uint32_t end)
   {
     for (std::uint32_t i = begin; i < end; ++i)
     {
-      input.push_back(this->Work[i].Point);
+      input.push_back(this->Sorted[i]);
     }
   }
   ConvexHull2(input, this->HullOutput);
@@ -300,6 +288,20 @@ void HullTree2::DiskConeCandidates(
       }
     },
     offer);
+  if (std::getenv("NOCONEFILTER")) return;
+  // A point taken before a higher one was found can be dropped now in the same way.
+  std::size_t kept = 0;
+  for (const Vec2& p : out)
+  {
+    const Vec2 q = p - c;
+    const double v1 = q.dot(u1);
+    const double v2 = q.dot(u2);
+    if (!(exceeded(v1, v2, upper1, upper2) && exceeded(-v1, -v2, lower1, lower2)))
+    {
+      out[kept++] = p;
+    }
+  }
+  out.resize(kept);
 }
 
 void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,

@@ -13,7 +13,6 @@
 #pragma once
 
 #include "Common/Geometry.h"
-#include "Common/ThreadLocal.h"
 
 #include <cstdint>
 #include <vector>
@@ -83,7 +82,7 @@ private:
   struct Node
   {
     Vec2 Low, High;              // bounding box
-    std::uint32_t Begin, End;    // range in Order
+    std::uint32_t Begin, End;    // range in Sorted
     std::uint32_t HullBegin, HullEnd;
     std::int32_t Left = -1, Right = -1;
   };
@@ -104,18 +103,10 @@ private:
   void Walk(const Vec2& c, double r, Classify&& classify, Contains&& contains, Inside&& inside,
     Point&& point) const;
 
-  struct WorkPoint
-  {
-    Vec2 Point;
-    std::uint32_t Id;
-  };
-  const PointList<2>& Points;
   std::uint64_t InstanceId;
   std::uint32_t LeafSize;
-  std::vector<WorkPoint> Work; // during the build only
-  PointList<2> HullInput, HullOutput; // the same
-  std::vector<std::uint32_t> Order;
-  PointList<2> Sorted; // Points[Order[i]]
+  PointList<2> HullInput, HullOutput; // scratch of the build
+  PointList<2> Sorted; // the points in tree order: a node's are contiguous
   std::vector<Node> Nodes;
   PointList<2> Hulls;
 };
