@@ -39,7 +39,12 @@ public:
   /// All points within distance r of q (closed ball), in no particular order.
   void WithinRadius(const Vec<D>& q, double r, std::vector<std::uint32_t>& ids) const
   {
-    std::vector<std::pair<std::uint32_t, double>> matches;
+    struct Buffers
+    {
+      std::vector<std::pair<std::uint32_t, double>> Matches;
+    };
+    std::vector<std::pair<std::uint32_t, double>>& matches = ThreadLocal<Buffers>().Matches;
+    matches.clear();
     this->Index.radiusSearch(q.data(), r * r * (1.0 + 1e-12), matches, nanoflann::SearchParams(32, 0.f, false));
     ids.clear();
     ids.reserve(matches.size());
