@@ -217,31 +217,44 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
       }
       const double in2 = rIn * rIn;
       const double out2 = rOut * rOut * (1.0 + 1e-12);
-      // Branch-free: which side of the radii a sample falls on is a coin toss.
       // Grown only: resizing down and up again would zero the new elements every query.
       if (squaredDistances.size() < buffers.Near.size())
       {
         squaredDistances.resize(buffers.Near.size());
       }
-      std::size_t inner = 0;
-      std::size_t between = 0;
       const std::size_t nearCount = buffers.Near.size();
       static_assert(sizeof(Vec<D>) == D * sizeof(double), "the kept samples are read as D doubles each");
       const double* near = reinterpret_cast<const double*>(buffers.Near.data());
       double* distances = squaredDistances.data();
+      // The distances in a pass the compiler vectorises, then the count and the compaction,
+      // branch-free: which side of the radii a sample falls on is a coin toss.
+      std::array<double, D> at;
+      for (int d = 0; d < D; ++d)
+      {
+        at[d] = q[d];
+      }
       for (std::size_t i = 0; i < nearCount; ++i)
       {
-        double d2 = 0.0; // summed as the index sums (the same value to the bit)
-        for (int d = 0; d < D; ++d)
+        // Summed as the index sums, from the first coordinate on (the same value to the bit).
+        const double e0 = near[D * i] - at[0];
+        const double e1 = near[D * i + 1] - at[1];
+        double d2 = e0 * e0 + e1 * e1;
+        if constexpr (D == 3)
         {
-          const double e = near[D * i + d] - q[d];
-          d2 += e * e;
+          const double e2 = near[D * i + 2] - at[2];
+          d2 += e2 * e2;
         }
+        distances[i] = d2;
+      }
+      std::size_t inner = 0;
+      std::size_t between = 0;
+      for (std::size_t i = 0; i < nearCount; ++i)
+      {
+        const double d2 = distances[i];
         const bool isInner = d2 <= in2;
-        const bool isOuter = !(d2 <= out2); // NaN too
-        inner += static_cast<std::size_t>(isInner);
+        inner += isInner;
         distances[between] = d2;
-        between += static_cast<std::size_t>(!(isInner | isOuter));
+        between += !isInner & (d2 <= out2); // NaN: neither
       }
       if (inner < k && inner + between >= k)
       {
