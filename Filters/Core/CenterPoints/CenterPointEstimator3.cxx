@@ -45,22 +45,6 @@ struct NeighbourhoodIndex<3>
   {
   }
   std::uint64_t Id() const { return this->InstanceId; }
-  /// The samples within radius of center, as offsets from center.
-  void Ball(const Vec3& center, double radius, PointList<3>& offsets) const
-  {
-    struct Buffers
-    {
-      std::vector<std::uint32_t> Ids;
-    };
-    std::vector<std::uint32_t>& ids = ThreadLocal<Buffers>().Ids;
-    this->Tree.WithinRadius(center, radius, ids);
-    offsets.clear();
-    offsets.reserve(ids.size());
-    for (const std::uint32_t i : ids)
-    {
-      offsets.push_back(this->Samples[i] - center);
-    }
-  }
   /// The samples within radius of center.
   void PointsWithin(const Vec3& center, double radius, PointList<3>& points) const
   {
@@ -71,9 +55,19 @@ struct NeighbourhoodIndex<3>
     std::vector<std::uint32_t>& ids = ThreadLocal<Buffers>().Ids;
     this->Tree.WithinRadius(center, radius, ids);
     points.clear();
+    points.reserve(ids.size());
     for (const std::uint32_t i : ids)
     {
       points.push_back(this->Samples[i]);
+    }
+  }
+  /// The same, as offsets from center.
+  void Ball(const Vec3& center, double radius, PointList<3>& offsets) const
+  {
+    this->PointsWithin(center, radius, offsets);
+    for (Vec3& p : offsets)
+    {
+      p -= center;
     }
   }
   void SquaredDistancesWithin(const Vec3& q, double radius, std::vector<double>& squaredDistances) const
