@@ -10,7 +10,6 @@
 #include <iterator>
 #include <limits>
 #include <numeric>
-#include <cstdlib>
 
 namespace faithful
 {
@@ -288,8 +287,11 @@ void HullTree2::DiskConeCandidates(
       }
     },
     offer);
-  if (std::getenv("NOCONEFILTER")) return;
-  // A point taken before a higher one was found can be dropped now in the same way.
+  // A point taken before a higher one was found is dropped now in the same way: fewer
+  // points to hull (7 098 samples of the 1e6 at noise 0.005: the coarse stage 359 M ->
+  // 346 M instructions, mispredicted branches 2.19 M -> 1.96 M). The points that hold the
+  // extent along a direction of the cone are never exceeded along both of its edges, so
+  // they stay: the strip is the same.
   std::size_t kept = 0;
   for (const Vec2& p : out)
   {
