@@ -171,18 +171,26 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
   }
 }
 
-TEST(HullTree2, SquaredDistancesWithinAreTheScansAndTheirKthIsExact)
+// PointsWithin is a scan of the closed disk: the k-th nearest radius is taken from the
+// distances of these points (or of a superset kept between queries), so any k-th is exact.
+TEST(HullTree2, PointsWithinAreTheScansAndTheirKthIsExact)
 {
   const PointList<2> points = BandAndScatter(20000, 2000, 5);
   const HullTree2 tree(points);
   std::mt19937 random(6);
   std::uniform_real_distribution<double> angle(0.0, 3.14159265358979323846);
+  PointList<2> near;
   std::vector<double> found;
   for (int query = 0; query < 20; ++query)
   {
     const Vec2 c = Direction(angle(random));
     const double r = 0.005 + 0.01 * query; // from a few leaves to many whole nodes
-    tree.SquaredDistancesWithin(c, r, found);
+    tree.PointsWithin(c, r, near);
+    found.clear();
+    for (const Vec2& p : near)
+    {
+      found.push_back((p - c).squaredNorm());
+    }
     std::vector<double> scanned;
     for (const Vec2& p : points)
     {
@@ -200,33 +208,6 @@ TEST(HullTree2, SquaredDistancesWithinAreTheScansAndTheirKthIsExact)
     {
       ASSERT_EQ(found[i], scanned[i]) << query << " " << i; // the same bits: any k-th is exact
     }
-  }
-}
-
-// PointsWithin gives the points SquaredDistancesWithin measures: the same disk, so that
-// the k-th nearest radius may be taken from a superset kept between queries.
-TEST(HullTree2, PointsWithinAreThePointsOfTheDistances)
-{
-  const PointList<2> points = BandAndScatter(20000, 2000, 5);
-  const HullTree2 tree(points);
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> angle(0.0, 3.14159265358979323846);
-  std::vector<double> distances, fromPoints;
-  PointList<2> near;
-  for (int query = 0; query < 20; ++query)
-  {
-    const Vec2 c = Direction(angle(random));
-    const double r = 0.005 + 0.01 * query;
-    tree.SquaredDistancesWithin(c, r, distances);
-    tree.PointsWithin(c, r, near);
-    fromPoints.clear();
-    for (const Vec2& p : near)
-    {
-      fromPoints.push_back((p - c).squaredNorm());
-    }
-    std::sort(distances.begin(), distances.end());
-    std::sort(fromPoints.begin(), fromPoints.end());
-    ASSERT_EQ(fromPoints, distances) << query;
     EXPECT_GT(near.size(), 10u) << query;
   }
 }

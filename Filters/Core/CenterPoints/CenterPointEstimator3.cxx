@@ -70,10 +70,6 @@ struct NeighbourhoodIndex<3>
       p -= center;
     }
   }
-  void SquaredDistancesWithin(const Vec3& q, double radius, std::vector<double>& squaredDistances) const
-  {
-    this->Tree.SquaredDistancesWithin(q, radius, squaredDistances);
-  }
   const PointList<3>& Samples;
   const KdTree<3>& Tree; ///< the driver's, over the same samples
   double Trim;

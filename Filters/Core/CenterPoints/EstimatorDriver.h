@@ -37,8 +37,9 @@ struct Slab
 };
 
 /// The dimension's search structure over the samples (2D: HullTree2), which also answers
-/// SquaredDistancesWithin(q, r, out) and PointsWithin(q, r, out) for the k-th nearest
-/// radius, and Id() (UniqueId) for the buffers kept per thread between calls.
+/// PointsWithin(q, r, out) (the samples in the closed ball, the rounding of r covered) for
+/// the k-th nearest radius, and Id() (UniqueId) for the buffers kept per thread between
+/// calls.
 template <int D>
 struct NeighbourhoodIndex;
 
@@ -133,6 +134,33 @@ inline double KthSmallest(double* values, std::size_t size, std::size_t rank, do
   return members[rank - below];
 }
 
+/// Squared distances from q of points into out[0, points.size()), summed from the first
+/// coordinate on, as Eigen's squaredNorm and nanoflann's L2 metric sum them (the same value
+/// to the bit), in a loop the compiler vectorises.
+template <int D>
+void SquaredDistancesFrom(const Vec<D>& q, const PointList<D>& points, double* out)
+{
+  static_assert(sizeof(Vec<D>) == D * sizeof(double), "the points are read as D doubles each");
+  const double* p = reinterpret_cast<const double*>(points.data());
+  std::array<double, D> at;
+  for (int d = 0; d < D; ++d)
+  {
+    at[d] = q[d];
+  }
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const double e0 = p[D * i] - at[0];
+    const double e1 = p[D * i + 1] - at[1];
+    double d2 = e0 * e0 + e1 * e1;
+    if constexpr (D == 3)
+    {
+      const double e2 = p[D * i + 2] - at[2];
+      d2 += e2 * e2;
+    }
+    out[i] = d2;
+  }
+}
+
 /// Exact distance from q to its k-th nearest sample (q counts when it is a sample).
 /// A k-nearest query with large k costs O(k) per candidate in the tree; instead the
 /// radius is guessed from the (k / stride)-th neighbour in the sparse sample, all
@@ -153,6 +181,7 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
     Vec<D> HintPoint = Vec<D>::Zero();
     double HintRadius = 0.0;
     std::size_t HintK = 0;
+    PointList<D> Gathered; // the samples of one kthWithin
     PointList<D> Near; // every sample within NearRadius of NearCenter
     Vec<D> NearCenter = Vec<D>::Zero();
     double NearRadius = -1.0;
@@ -183,11 +212,13 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
   // The k-th distance among the samples within radius, when there are k of them (then it
   // is the exact k-th nearest); negative otherwise.
   auto kthWithin = [&](double radius) {
-    index.SquaredDistancesWithin(q, radius, squaredDistances);
-    if (squaredDistances.size() < k)
+    index.PointsWithin(q, radius, buffers.Gathered);
+    if (buffers.Gathered.size() < k)
     {
       return -1.0;
     }
+    squaredDistances.resize(buffers.Gathered.size());
+    SquaredDistancesFrom<D>(q, buffers.Gathered, squaredDistances.data());
     std::nth_element(squaredDistances.begin(), squaredDistances.begin() + (k - 1), squaredDistances.end());
     return std::sqrt(squaredDistances[k - 1]);
   };
@@ -223,29 +254,10 @@ double KthNearestDistance(const KdTree<D>& tree, const NeighbourhoodIndex<D>& in
         squaredDistances.resize(buffers.Near.size());
       }
       const std::size_t nearCount = buffers.Near.size();
-      static_assert(sizeof(Vec<D>) == D * sizeof(double), "the kept samples are read as D doubles each");
-      const double* near = reinterpret_cast<const double*>(buffers.Near.data());
       double* distances = squaredDistances.data();
-      // The distances in a pass the compiler vectorises, then the count and the compaction,
-      // branch-free: which side of the radii a sample falls on is a coin toss.
-      std::array<double, D> at;
-      for (int d = 0; d < D; ++d)
-      {
-        at[d] = q[d];
-      }
-      for (std::size_t i = 0; i < nearCount; ++i)
-      {
-        // Summed as the index sums, from the first coordinate on (the same value to the bit).
-        const double e0 = near[D * i] - at[0];
-        const double e1 = near[D * i + 1] - at[1];
-        double d2 = e0 * e0 + e1 * e1;
-        if constexpr (D == 3)
-        {
-          const double e2 = near[D * i + 2] - at[2];
-          d2 += e2 * e2;
-        }
-        distances[i] = d2;
-      }
+      // The distances, then the count and the compaction, branch-free: which side of the
+      // radii a sample falls on is a coin toss.
+      SquaredDistancesFrom<D>(q, buffers.Near, distances);
       std::size_t inner = 0;
       std::size_t between = 0;
       for (std::size_t i = 0; i < nearCount; ++i)

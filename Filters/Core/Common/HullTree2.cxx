@@ -361,20 +361,6 @@ void HullTree2::PointsWithin(const Vec2& c, double r, PointList<2>& out) const
     [&](const Vec2& p) { out.push_back(p); });
 }
 
-void HullTree2::SquaredDistancesWithin(const Vec2& c, double r, std::vector<double>& out) const
-{
-  out.clear();
-  this->Walk(
-    c, r, [](const Node&) { return Region::Inside; }, [](const Vec2&) { return true; },
-    [&](const Node& node) {
-      for (std::uint32_t i = node.Begin; i < node.End; ++i)
-      {
-        out.push_back((this->Sorted[i] - c).squaredNorm());
-      }
-    },
-    [&](const Vec2& p) { out.push_back((p - c).squaredNorm()); });
-}
-
 std::uint32_t HullTree2::SlabCount(const Vec2& c, double r, const Vec2& d, double half) const
 {
   const Vec2 t(-d.y(), d.x());

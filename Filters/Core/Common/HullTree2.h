@@ -6,9 +6,8 @@
 //     a disk (the minimum-width strip of a disk needs only that hull);
 //   - TiltedSlabCandidates: the few samples that bound, along its direction, the samples
 //     inside disk ∩ slab for every slab tilted within a given angle of a direction;
-//   - SquaredDistancesWithin, PointsWithin: the distances and the samples in a disk (the
-//     k-th nearest radius of initial(s); 2.5% fewer instructions per sample than
-//     nanoflann's search).
+//   - PointsWithin: the samples in a disk (the k-th nearest radius of initial(s); 2.5%
+//     fewer instructions per sample than nanoflann's search).
 // All are exact: they return what a scan of every point would.
 #pragma once
 
@@ -70,10 +69,6 @@ public:
   /// The points within distance r of c (closed disk, the rounding of r covered), in no
   /// particular order (those of a node inside the disk copied without a test each).
   void PointsWithin(const Vec2& c, double r, PointList<2>& out) const;
-
-  /// Squared distances to c of the points within distance r of c, in no particular order
-  /// (those of a node inside the disk without a test each).
-  void SquaredDistancesWithin(const Vec2& c, double r, std::vector<double>& out) const;
 
   /// Number of points with |p - c| <= r and |<p - c, t>| <= half.
   std::uint32_t SlabCount(const Vec2& c, double r, const Vec2& d, double half) const;

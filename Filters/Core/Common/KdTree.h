@@ -54,23 +54,6 @@ public:
     }
   }
 
-  /// Squared distances of the points within distance r of q, in no particular order.
-  void SquaredDistancesWithin(const Vec<D>& q, double r, std::vector<double>& squaredDistances) const
-  {
-    struct Buffers
-    {
-      std::vector<std::pair<std::uint32_t, double>> Matches;
-    };
-    std::vector<std::pair<std::uint32_t, double>>& matches = ThreadLocal<Buffers>().Matches;
-    matches.clear();
-    this->Index.radiusSearch(q.data(), r * r * (1.0 + 1e-12), matches, nanoflann::SearchParams(32, 0.f, false));
-    squaredDistances.clear();
-    for (const auto& m : matches)
-    {
-      squaredDistances.push_back(m.second);
-    }
-  }
-
   /// nanoflann's result-set protocol: results.addPoint(squaredDistance, id) for every point
   /// within sqrt(results.worstDist()), which the result set may lower as it goes (a
   /// shrinking search, with nothing stored).
