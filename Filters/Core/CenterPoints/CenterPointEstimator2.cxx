@@ -102,7 +102,6 @@ Slab<2> StripOfHull(PointList<2>& candidates, std::vector<Kernel::Point_2>& hull
   slab.Width = std::sqrt(CGAL::squared_distance(lines[1].point(0), lines[0]));
   return slab;
 }
-
 } // namespace
 
 template <>
@@ -183,107 +182,163 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   // The samples that can bound any tilted rectangle, once, in the frame (N_s, T_s).
   struct Buffers
   {
-    PointList<2> Candidates, Frame, Unsorted;
-    std::vector<std::uint32_t> BucketOf, BucketBegin, Fill;
-    std::vector<double> BucketLowA, BucketHighA;
+    PointList<2> Candidates, Unsorted;
+    std::vector<double> A, B; // the frame coordinates, cell by cell
+    std::vector<std::uint32_t> CellOf, CellBegin, Fill;
+    std::vector<double> RowLowA, RowHighA;
   };
   Buffers& w = ThreadLocal<Buffers>();
   PointList<2>& candidates = w.Candidates;
-  PointList<2>& frame = w.Frame;
   std::uint32_t loose = 0;
   std::uint32_t inside = 0;
   index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates, loose, inside);
-  // In buckets of their normal coordinate a (x in the frame), lowest first. A sample in
-  // the slab tilted by theta projects on its direction within (a -+ half |sin theta|) /
-  // cos theta, so the scans for the highest and the lowest projection stop at the first
-  // bucket that cannot improve them: the extent is the full scan's, to the bit.
+  // In cells of a grid over the frame: rows of the normal coordinate a (x), lowest first,
+  // each cut into columns of the tangential coordinate b (y). A sample in the slab tilted
+  // by theta projects on its direction within (a -+ half |sin theta|) / cos theta, and
+  // at most a_row cos theta + b_column sin theta, so the scans for the highest and the
+  // lowest projection stop at the first row that cannot improve them and skip the
+  // columns that cannot: the extent is the full scan's, to the bit. On a noisy curve the
+  // highest point of a tilted slab is near a corner of the rectangle: of the rows a
+  // steep tilt must scan, one column each.
   PointList<2>& unsorted = w.Unsorted;
-  std::vector<std::uint32_t>& bucketOf = w.BucketOf;
-  std::vector<std::uint32_t>& bucketBegin = w.BucketBegin;
+  std::vector<std::uint32_t>& cellOf = w.CellOf;
+  std::vector<std::uint32_t>& cellBegin = w.CellBegin;
   std::vector<std::uint32_t>& fill = w.Fill;
-  std::vector<double>& bucketLowA = w.BucketLowA;
-  std::vector<double>& bucketHighA = w.BucketHighA;
+  std::vector<double>& rowLowA = w.RowLowA;
+  std::vector<double>& rowHighA = w.RowHighA;
   double aLow = std::numeric_limits<double>::infinity();
   double aHigh = -aLow;
+  double bLow = aLow;
+  double bHigh = -aLow;
   unsorted.clear();
   for (const Vec2& p : candidates)
   {
-    unsorted.emplace_back((p - s).dot(n), (p - s).dot(t));
-    aLow = std::min(aLow, unsorted.back().x());
-    aHigh = std::max(aHigh, unsorted.back().x());
+    const Vec2 q((p - s).dot(n), (p - s).dot(t));
+    unsorted.push_back(q);
+    aLow = std::min(aLow, q.x());
+    aHigh = std::max(aHigh, q.x());
+    bLow = std::min(bLow, q.y());
+    bHigh = std::max(bHigh, q.y());
   }
-  const std::size_t buckets = std::clamp<std::size_t>(unsorted.size() / 8, 1, 256);
-  const double bucketScale = aHigh > aLow ? buckets / (aHigh - aLow) : 0.0;
-  bucketOf.resize(unsorted.size());
-  bucketBegin.assign(buckets + 1, 0);
-  bucketLowA.assign(buckets, std::numeric_limits<double>::infinity());
-  bucketHighA.assign(buckets, -std::numeric_limits<double>::infinity());
+  constexpr std::size_t columns = 4;
+  const std::size_t rows = std::clamp<std::size_t>(unsorted.size() / 8, 1, 256);
+  const double rowScale = aHigh > aLow ? rows / (aHigh - aLow) : 0.0;
+  const double columnScale = bHigh > bLow ? columns / (bHigh - bLow) : 0.0;
+  std::array<double, columns> columnLowB, columnHighB;
+  columnLowB.fill(std::numeric_limits<double>::infinity());
+  columnHighB.fill(-std::numeric_limits<double>::infinity());
+  cellOf.resize(unsorted.size());
+  cellBegin.assign(rows * columns + 1, 0);
+  rowLowA.assign(rows, std::numeric_limits<double>::infinity());
+  rowHighA.assign(rows, -std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < unsorted.size(); ++i)
   {
     const double a = unsorted[i].x();
-    const auto k = std::min<std::size_t>(buckets - 1, static_cast<std::size_t>((a - aLow) * bucketScale));
-    bucketOf[i] = static_cast<std::uint32_t>(k);
-    ++bucketBegin[k + 1];
-    bucketLowA[k] = std::min(bucketLowA[k], a);
-    bucketHighA[k] = std::max(bucketHighA[k], a);
+    const double b = unsorted[i].y();
+    const auto row = std::min<std::size_t>(rows - 1, static_cast<std::size_t>((a - aLow) * rowScale));
+    const auto column = std::min<std::size_t>(columns - 1, static_cast<std::size_t>((b - bLow) * columnScale));
+    const std::size_t cell = row * columns + column;
+    cellOf[i] = static_cast<std::uint32_t>(cell);
+    ++cellBegin[cell + 1];
+    rowLowA[row] = std::min(rowLowA[row], a);
+    rowHighA[row] = std::max(rowHighA[row], a);
+    columnLowB[column] = std::min(columnLowB[column], b);
+    columnHighB[column] = std::max(columnHighB[column], b);
   }
-  for (std::size_t k = 0; k < buckets; ++k)
+  for (std::size_t k = 0; k < rows * columns; ++k)
   {
-    bucketBegin[k + 1] += bucketBegin[k];
+    cellBegin[k + 1] += cellBegin[k];
   }
-  // Counting sort into the buckets.
-  frame.resize(unsorted.size());
-  fill.assign(bucketBegin.begin(), bucketBegin.end() - 1);
+  // Counting sort into the cells.
+  std::vector<double>& frameA = w.A;
+  std::vector<double>& frameB = w.B;
+  frameA.resize(unsorted.size());
+  frameB.resize(unsorted.size());
+  fill.assign(cellBegin.begin(), cellBegin.end() - 1);
   for (std::size_t i = 0; i < unsorted.size(); ++i)
   {
-    frame[fill[bucketOf[i]]++] = unsorted[i];
+    const std::uint32_t to = fill[cellOf[i]]++;
+    frameA[to] = unsorted[i].x();
+    frameB[to] = unsorted[i].y();
   }
-  // Covers the rounding of the projections against that of the bound.
-  const double margin = 1e-12 * (std::abs(aLow) + std::abs(aHigh) + half);
+  // Covers the rounding of the projections against that of the bounds.
+  const double margin = 1e-12 * (std::abs(aLow) + std::abs(aHigh) + std::abs(bLow) + std::abs(bHigh) + half);
+  const double none = -std::numeric_limits<double>::infinity();
+  // Highest a c + b sn in the slab over a row whose a c are at most aBound c (the lowest
+  // projection is minus the highest along (-c, -sn), whose slab is the same).
+  auto highestInRow = [&](std::size_t row, double aBound, double c, double sn, double high) {
+    const double reach = aBound * c + margin;
+    auto scan = [&](std::size_t column) {
+      const std::size_t cell = row * columns + column;
+      for (std::uint32_t i = cellBegin[cell]; i < cellBegin[cell + 1]; ++i)
+      {
+        const double along = frameA[i] * c + frameB[i] * sn;
+        // Which points of a cell lie in a tilted slab is unpredictable: no branch.
+        high = std::max(high, std::abs(frameB[i] * c - frameA[i] * sn) <= half ? along : none);
+      }
+    };
+    // Columns in decreasing order of their bound; one no point falls in bounds nothing.
+    if (sn >= 0.0)
+    {
+      for (std::size_t column = columns; column-- > 0;)
+      {
+        if (columnLowB[column] <= columnHighB[column])
+        {
+          if (reach + columnHighB[column] * sn < high)
+          {
+            break;
+          }
+          scan(column);
+        }
+      }
+    }
+    else
+    {
+      for (std::size_t column = 0; column < columns; ++column)
+      {
+        if (columnLowB[column] <= columnHighB[column])
+        {
+          if (reach + columnLowB[column] * sn < high)
+          {
+            break;
+          }
+          scan(column);
+        }
+      }
+    }
+    return high;
+  };
   auto extent = [&](double theta) {
     const double c = std::cos(theta);
     const double sn = std::sin(theta);
     const double spread = half * std::abs(sn);
-    HullTree2::Extent e{ std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity() };
-    for (std::size_t k = buckets; k-- > 0;)
+    double high = none;
+    double lowNegated = none;
+    for (std::size_t row = rows; row-- > 0;)
     {
-      if (bucketBegin[k] == bucketBegin[k + 1])
+      if (cellBegin[row * columns] == cellBegin[(row + 1) * columns])
       {
-        continue; // an empty bucket bounds nothing below it
+        continue; // an empty row bounds nothing below it
       }
-      if ((bucketHighA[k] + spread) / c + margin < e.High)
+      if ((rowHighA[row] + spread) / c + margin < high)
       {
         break;
       }
-      for (std::uint32_t i = bucketBegin[k]; i < bucketBegin[k + 1]; ++i)
-      {
-        const Vec2& q = frame[i];
-        if (std::abs(q.y() * c - q.x() * sn) <= half)
-        {
-          e.High = std::max(e.High, q.x() * c + q.y() * sn);
-        }
-      }
+      high = highestInRow(row, rowHighA[row], c, sn, high);
     }
-    for (std::size_t k = 0; k < buckets; ++k)
+    for (std::size_t row = 0; row < rows; ++row)
     {
-      if (bucketBegin[k] == bucketBegin[k + 1])
+      if (cellBegin[row * columns] == cellBegin[(row + 1) * columns])
       {
         continue;
       }
-      if ((bucketLowA[k] - spread) / c - margin > e.Low)
+      if ((rowLowA[row] - spread) / c - margin > -lowNegated)
       {
         break;
       }
-      for (std::uint32_t i = bucketBegin[k]; i < bucketBegin[k + 1]; ++i)
-      {
-        const Vec2& q = frame[i];
-        if (std::abs(q.y() * c - q.x() * sn) <= half)
-        {
-          e.Low = std::min(e.Low, q.x() * c + q.y() * sn);
-        }
-      }
+      lowNegated = highestInRow(row, rowLowA[row], -c, -sn, lowNegated);
     }
-    return e;
+    return HullTree2::Extent{ -lowNegated, high };
   };
   auto height = [](const HullTree2::Extent& e) { return e.Empty() ? 0.0 : e.High - e.Low; };
 
