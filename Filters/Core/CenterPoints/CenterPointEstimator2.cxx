@@ -179,6 +179,9 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   const Vec2 t(-n.y(), n.x());
   const double maxTilt = parameters.MaxTilt;
   auto direction = [&](double theta) { return Vec2(std::cos(theta) * n + std::sin(theta) * t); };
+  // The search for the lowest rectangle: a grid of tilts, then golden sections.
+  constexpr int gridSteps = 32;
+  constexpr int goldenSteps = 24;
   // The samples that can bound any tilted rectangle, once, in the frame (N_s, T_s).
   struct Buffers
   {
@@ -186,6 +189,8 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     std::vector<double> A, B; // the frame coordinates, cell by cell
     std::vector<std::uint32_t> CellOf, CellBegin, Fill;
     std::vector<double> RowLowA, RowHighA;
+    double GridTilt = std::numeric_limits<double>::quiet_NaN();
+    std::array<double, gridSteps + 1> GridCos, GridSin;
   };
   Buffers& w = ThreadLocal<Buffers>();
   PointList<2>& candidates = w.Candidates;
@@ -308,9 +313,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     }
     return high;
   };
-  auto extent = [&](double theta) {
-    const double c = std::cos(theta);
-    const double sn = std::sin(theta);
+  auto extentAt = [&](double c, double sn) {
     const double spread = half * std::abs(sn);
     double high = none;
     double lowNegated = none;
@@ -340,19 +343,33 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     }
     return HullTree2::Extent{ -lowNegated, high };
   };
+  auto extent = [&](double theta) { return extentAt(std::cos(theta), std::sin(theta)); };
   auto height = [](const HullTree2::Extent& e) { return e.Empty() ? 0.0 : e.High - e.Low; };
 
   // height(theta) is piecewise smooth with jumps where samples enter or leave the slab:
   // scan a uniform grid of tilts, then narrow the best bracket by golden sections.
-  constexpr int gridSteps = 32;
-  constexpr int goldenSteps = 24;
   double bestTheta = 0.0;
-  HullTree2::Extent best = extent(0.0);
+  HullTree2::Extent best = extentAt(1.0, 0.0);
   const double step = 2.0 * maxTilt / gridSteps;
+  // The grid's cosines and sines, the same for every sample.
+  if (!(w.GridTilt == maxTilt))
+  {
+    for (int i = 0; i <= gridSteps; ++i)
+    {
+      const double theta = -maxTilt + i * step;
+      w.GridCos[i] = std::cos(theta);
+      w.GridSin[i] = std::sin(theta);
+    }
+    w.GridTilt = maxTilt;
+  }
   for (int i = 0; i <= gridSteps && maxTilt > 0.0; ++i)
   {
     const double theta = -maxTilt + i * step;
-    const HullTree2::Extent e = extent(theta);
+    if (theta == 0.0)
+    {
+      continue; // the untilted rectangle, which best holds
+    }
+    const HullTree2::Extent e = extentAt(w.GridCos[i], w.GridSin[i]);
     if (height(e) < height(best))
     {
       best = e;
