@@ -127,6 +127,7 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
   const PointList<2> points = BandAndScatter(20000, 2000, 5);
   const HullTree2 tree(points);
   PointList<2> candidates;
+  std::size_t fewer = 0; // queries whose candidates are fewer than their loose points
   for (int query = 0; query < 10; ++query)
   {
     const double at = 0.3 + 0.2 * query;
@@ -135,10 +136,10 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
     const double r = 0.15;
     const double half = 0.02;
     const double maxTilt = 0.3;
-    std::uint32_t loose = 0;
+    PointList<2> loose;
     std::uint32_t inside = 0;
     tree.TiltedSlabCandidates(c, r, n, half, maxTilt, candidates, loose, inside);
-    ASSERT_LE(loose, candidates.size());
+    fewer += candidates.size() < loose.size() ? 1 : 0;
     for (int k = 0; k <= 12; ++k)
     {
       const double tilt = maxTilt * (k / 6.0 - 1.0);
@@ -162,13 +163,15 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
       EXPECT_EQ(Highest(found, c, -d), Highest(truth, c, -d)) << query << " " << k;
       EXPECT_EQ(tree.SlabCount(c, r, d, half), truth.size()) << query << " " << k;
       std::uint32_t count = inside; // the nodes inside every tilted slab, and the loose points
-      for (std::uint32_t i = 0; i < loose; ++i)
+      for (const Vec2& p : loose)
       {
-        count += std::abs((candidates[i] - c).dot(t)) <= half ? 1u : 0u;
+        count += std::abs((p - c).dot(t)) <= half ? 1u : 0u;
       }
       EXPECT_EQ(count, truth.size()) << query << " " << k;
     }
   }
+  // The points of the band's middle hold no extent: a point in every slab exceeds them.
+  EXPECT_GE(fewer, 8u) << "the cone prunes nothing";
 }
 
 // PointsWithin is a scan of the closed disk: the k-th nearest radius is taken from the

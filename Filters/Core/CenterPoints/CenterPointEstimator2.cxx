@@ -185,7 +185,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   // The samples that can bound any tilted rectangle, once, in the frame (N_s, T_s).
   struct Buffers
   {
-    PointList<2> Candidates, Unsorted;
+    PointList<2> Candidates, Loose, Unsorted;
     std::vector<double> A, B; // the frame coordinates, cell by cell
     std::vector<std::uint32_t> CellOf, CellBegin, Fill;
     std::vector<double> RowLowA, RowHighA;
@@ -194,7 +194,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   };
   Buffers& w = ThreadLocal<Buffers>();
   PointList<2>& candidates = w.Candidates;
-  std::uint32_t loose = 0;
+  PointList<2>& loose = w.Loose;
   std::uint32_t inside = 0;
   index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates, loose, inside);
   // In cells of a grid over the frame: rows of the normal coordinate a (x), lowest first,
@@ -416,12 +416,12 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   point.Normal = axis;
   point.Height = height(best) / unit;
   // The samples of the final rectangle: those of the nodes inside every tilted slab, and
-  // the loose candidates inside this one (the test of SlabCount, which no longer walks).
+  // the loose points inside this one (the test of SlabCount, which no longer walks).
   const Vec2 across(-axis.y(), axis.x());
   std::uint32_t count = inside;
-  for (std::uint32_t i = 0; i < loose; ++i)
+  for (const Vec2& p : loose)
   {
-    count += std::abs((candidates[i] - s).dot(across)) <= half ? 1u : 0u;
+    count += std::abs((p - s).dot(across)) <= half ? 1u : 0u;
   }
   point.RefinedCount = count;
   point.Center = best.Empty() ? Vec2::Zero() : Vec2(axis * (0.5 * (best.Low + best.High) / unit));

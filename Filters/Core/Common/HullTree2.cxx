@@ -35,6 +35,85 @@ inline void BoxRange(const Vec2& c, const Vec2& a, const Vec2& low, const Vec2& 
   lo = middle - spread;
   hi = middle + spread;
 }
+
+/// The points found highest along either edge u1, u2 of a cone of directions (half-angle
+/// below pi/2), and the lowest, each with both of its projections. A point or box that
+/// one of them exceeds along both edges is exceeded along every direction of the cone
+/// (a box's support function is convex, a point's linear), on that side.
+class ConeExtremes
+{
+public:
+  ConeExtremes(const Vec2& c, const Vec2& n, double halfAngle, double margin)
+    : C(c)
+    , U1(std::cos(halfAngle) * n - std::sin(halfAngle) * Vec2(-n.y(), n.x()))
+    , U2(std::cos(halfAngle) * n + std::sin(halfAngle) * Vec2(-n.y(), n.x()))
+    , Margin(margin)
+  {
+  }
+  /// Projections of p - c on the two edges.
+  void Project(const Vec2& p, double& v1, double& v2) const
+  {
+    const Vec2 q = p - this->C;
+    v1 = q.dot(this->U1);
+    v2 = q.dot(this->U2);
+  }
+  /// Exceeded along both edges, on the upper side and on the lower side.
+  bool Exceeded(double v1, double v2) const
+  {
+    return Exceeds(this->Upper1, this->Upper2, v1, v2) && Exceeds(this->Lower1, this->Lower2, -v1, -v2);
+  }
+  /// The same for every point of the box.
+  bool Exceeded(const Vec2& low, const Vec2& high) const
+  {
+    double low1, high1, low2, high2;
+    BoxRange(this->C, this->U1, low, high, low1, high1);
+    BoxRange(this->C, this->U2, low, high, low2, high2);
+    return Exceeds(this->Upper1, this->Upper2, high1, high2) && Exceeds(this->Lower1, this->Lower2, -low1, -low2);
+  }
+  /// Takes a point of the set into the extremes; returns which of them (bit 0: highest
+  /// along u1, 1: along u2, 2: lowest along u1, 3: along u2) it became.
+  unsigned Offer(double v1, double v2)
+  {
+    unsigned became = 0;
+    if (v1 > this->Upper1.Along1)
+    {
+      this->Upper1 = { v1, v2 };
+      became |= 1u;
+    }
+    if (v2 > this->Upper2.Along2)
+    {
+      this->Upper2 = { v1, v2 };
+      became |= 2u;
+    }
+    if (-v1 > this->Lower1.Along1)
+    {
+      this->Lower1 = { -v1, -v2 };
+      became |= 4u;
+    }
+    if (-v2 > this->Lower2.Along2)
+    {
+      this->Lower2 = { -v1, -v2 };
+      became |= 8u;
+    }
+    return became;
+  }
+
+private:
+  struct Highest
+  {
+    double Along1 = -std::numeric_limits<double>::infinity();
+    double Along2 = -std::numeric_limits<double>::infinity();
+  };
+  // By more than the rounding of the projections.
+  bool Exceeds(const Highest& a, const Highest& b, double along1, double along2) const
+  {
+    return (a.Along1 > along1 + this->Margin && a.Along2 > along2 + this->Margin) ||
+      (b.Along1 > along1 + this->Margin && b.Along2 > along2 + this->Margin);
+  }
+  Vec2 C, U1, U2;
+  double Margin;
+  Highest Upper1, Upper2, Lower1, Lower2; // the lower side's projections negated
+};
 } // namespace
 
 void ConvexHull2(PointList<2>& points, PointList<2>& hull)
@@ -219,48 +298,18 @@ void HullTree2::DiskConeCandidates(
   const Vec2& c, double r, const Vec2& n, double halfAngle, const PointList<2>& seeds, PointList<2>& out) const
 {
   out.clear();
-  const Vec2 t(-n.y(), n.x());
-  const Vec2 u1 = std::cos(halfAngle) * n - std::sin(halfAngle) * t;
-  const Vec2 u2 = std::cos(halfAngle) * n + std::sin(halfAngle) * t;
-  // Per side the point highest along u1 and the one highest along u2, with both of their
-  // projections (the lower side's negated, along -u1 and -u2).
-  struct Highest
-  {
-    double Along1 = -std::numeric_limits<double>::infinity();
-    double Along2 = -std::numeric_limits<double>::infinity();
-  };
-  Highest upper1, upper2, lower1, lower2;
-  // A skipped point or box must be exceeded by more than the rounding of the projections.
-  const double margin = 1e-12 * r;
-  auto exceeded = [&](double along1, double along2, const Highest& a, const Highest& b) {
-    return (a.Along1 > along1 + margin && a.Along2 > along2 + margin) ||
-      (b.Along1 > along1 + margin && b.Along2 > along2 + margin);
-  };
+  // Per side the point highest along each edge of the cone; a skipped point or box must
+  // be exceeded by more than the rounding of the projections.
+  ConeExtremes extremes(c, n, halfAngle, 1e-12 * r);
   auto offer = [&](const Vec2& p) {
-    const Vec2 q = p - c;
-    const double v1 = q.dot(u1);
-    const double v2 = q.dot(u2);
-    if (exceeded(v1, v2, upper1, upper2) && exceeded(-v1, -v2, lower1, lower2))
+    double v1, v2;
+    extremes.Project(p, v1, v2);
+    if (extremes.Exceeded(v1, v2))
     {
       return;
     }
     out.push_back(p);
-    if (v1 > upper1.Along1)
-    {
-      upper1 = { v1, v2 };
-    }
-    if (v2 > upper2.Along2)
-    {
-      upper2 = { v1, v2 };
-    }
-    if (-v1 > lower1.Along1)
-    {
-      lower1 = { -v1, -v2 };
-    }
-    if (-v2 > lower2.Along2)
-    {
-      lower2 = { -v1, -v2 };
-    }
+    extremes.Offer(v1, v2);
   };
   const double r2 = r * r * (1.0 + 1e-12);
   for (const Vec2& p : seeds)
@@ -272,13 +321,7 @@ void HullTree2::DiskConeCandidates(
   }
   this->Walk(
     c, r,
-    [&](const Node& node) {
-      double low1, high1, low2, high2;
-      BoxRange(c, u1, node.Low, node.High, low1, high1);
-      BoxRange(c, u2, node.Low, node.High, low2, high2);
-      return exceeded(high1, high2, upper1, upper2) && exceeded(-low1, -low2, lower1, lower2) ? Region::Outside
-                                                                                               : Region::Inside;
-    },
+    [&](const Node& node) { return extremes.Exceeded(node.Low, node.High) ? Region::Outside : Region::Inside; },
     [](const Vec2&) { return true; },
     [&](const Node& node) {
       for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
@@ -295,10 +338,9 @@ void HullTree2::DiskConeCandidates(
   std::size_t kept = 0;
   for (const Vec2& p : out)
   {
-    const Vec2 q = p - c;
-    const double v1 = q.dot(u1);
-    const double v2 = q.dot(u2);
-    if (!(exceeded(v1, v2, upper1, upper2) && exceeded(-v1, -v2, lower1, lower2)))
+    double v1, v2;
+    extremes.Project(p, v1, v2);
+    if (!extremes.Exceeded(v1, v2))
     {
       out[kept++] = p;
     }
@@ -307,17 +349,11 @@ void HullTree2::DiskConeCandidates(
 }
 
 void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
-  PointList<2>& out, std::uint32_t& loose, std::uint32_t& inside) const
+  PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside) const
 {
-  out.clear();
+  candidates.clear();
+  loose.clear();
   inside = 0;
-  // The hull vertices of the inside nodes, appended after the loose points.
-  struct Buffers
-  {
-    PointList<2> Hulls;
-  };
-  PointList<2>& hulls = ThreadLocal<Buffers>().Hulls;
-  hulls.clear();
   // With a = <q - c, n>, b = <q - c, t0>: q is in the slab tilted by theta iff
   // |b cos(theta) - a sin(theta)| <= half, so it is in some slab only if
   // |b| cos(maxTilt) - |a| sin(maxTilt) <= half, and in all of them if
@@ -325,7 +361,48 @@ void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, dou
   const Vec2 t0(-n.y(), n.x());
   const double cosMax = std::cos(maxTilt);
   const double sinMax = std::sin(maxTilt);
-  this->Walk(
+  // A point in every slab counts in every extent: a node that one such point exceeds
+  // along both edges of the cone of slab directions, on both sides, holds no extent (its
+  // points still count in the slabs). The points of every slab come from the hulls of the
+  // nodes inside them, and from the previous query's (a neighbour's), when they are in
+  // every slab of this one. The margin covers the rounding of the projections and of the
+  // slab test of whoever scans the candidates.
+  const double margin = 1e-12 * (r + half);
+  ConeExtremes extremes(c, n, maxTilt, margin);
+  struct Seeds
+  {
+    std::uint64_t Tree = 0;
+    std::array<Vec2, 4> Points;
+  };
+  Seeds& seeds = ThreadLocal<Seeds>();
+  std::array<Vec2, 4> found;
+  unsigned foundMask = 0;
+  auto offer = [&](const Vec2& p) {
+    double v1, v2;
+    extremes.Project(p, v1, v2);
+    const unsigned became = extremes.Offer(v1, v2);
+    for (unsigned k = 0; k < 4; ++k)
+    {
+      if (became & (1u << k))
+      {
+        found[k] = p;
+      }
+    }
+    foundMask |= became;
+  };
+  const double r2 = r * r * (1.0 + 1e-12);
+  if (seeds.Tree == this->InstanceId)
+  {
+    for (const Vec2& p : seeds.Points)
+    {
+      const Vec2 q = p - c;
+      if (q.squaredNorm() <= r2 && std::abs(q.dot(n)) * sinMax + std::abs(q.dot(t0)) <= half - margin)
+      {
+        offer(p);
+      }
+    }
+  }
+  this->VisitNodes(
     c, r,
     [&](const Node& node) {
       double aLow, aHigh, bLow, bHigh;
@@ -341,15 +418,66 @@ void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, dou
       }
       return maxA * sinMax + maxB <= half ? Region::Inside : Region::Crosses;
     },
-    [&](const Vec2& q) { return std::abs(q.dot(t0)) * cosMax - std::abs(q.dot(n)) * sinMax <= half; },
     [&](const Node& node) {
       // Every point of the node is in every tilted slab: its extremes are hull vertices.
-      hulls.insert(hulls.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
       inside += node.End - node.Begin;
+      if (extremes.Exceeded(node.Low, node.High))
+      {
+        return;
+      }
+      candidates.insert(candidates.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
+      double aLow, aHigh, bLow, bHigh;
+      BoxRange(c, n, node.Low, node.High, aLow, aHigh);
+      BoxRange(c, t0, node.Low, node.High, bLow, bHigh);
+      if (std::max(std::abs(aLow), std::abs(aHigh)) * sinMax + std::max(std::abs(bLow), std::abs(bHigh)) <=
+        half - margin)
+      {
+        for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
+        {
+          offer(this->Hulls[h]);
+        }
+      }
     },
-    [&](const Vec2& p) { out.push_back(p); });
-  loose = static_cast<std::uint32_t>(out.size());
-  out.insert(out.end(), hulls.begin(), hulls.end());
+    [&](const Node& node) {
+      // A leaf the boundary crosses: its points in the disk and in some slab count.
+      // Which of them lie in the disk and in some slab is unpredictable: each is written
+      // and kept or overwritten, without a branch.
+      const std::size_t before = loose.size();
+      loose.resize(before + (node.End - node.Begin));
+      std::size_t kept = before;
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const Vec2& p = this->Sorted[i];
+        const Vec2 q = p - c;
+        const bool in = (q.squaredNorm() <= r2) & (std::abs(q.dot(t0)) * cosMax - std::abs(q.dot(n)) * sinMax <= half);
+        loose[kept] = p;
+        kept += in ? 1 : 0;
+      }
+      loose.resize(kept);
+      if (!extremes.Exceeded(node.Low, node.High))
+      {
+        candidates.insert(candidates.end(), loose.begin() + before, loose.end());
+      }
+    });
+  // A point taken before a higher one was found is dropped now in the same way. The
+  // extremes themselves, hull vertices of nodes inside every slab or seeds found there
+  // again, are among the candidates or exceed nothing they are not already.
+  std::size_t kept = 0;
+  for (const Vec2& p : candidates)
+  {
+    double v1, v2;
+    extremes.Project(p, v1, v2);
+    if (!extremes.Exceeded(v1, v2))
+    {
+      candidates[kept++] = p;
+    }
+  }
+  candidates.resize(kept);
+  if (foundMask == 15u)
+  {
+    seeds.Tree = this->InstanceId;
+    seeds.Points = found;
+  }
 }
 
 void HullTree2::PointsWithin(const Vec2& c, double r, PointList<2>& out) const

@@ -57,15 +57,16 @@ public:
 
   /// Points that hold the extent (range of <p - c, d> over the points p with
   /// |p - c| <= r and |<p - c, perp(d)>| <= half) of every slab whose direction d is within
-  /// maxTilt of n: the hull vertices of nodes inside disk(c, r) and inside all those
-  /// slabs, and the points of the other nodes that lie in the disk and in some slab.
-  /// Scanning them gives the exact extent for every such direction.
-  /// The points of the other nodes come first in `out`, `loose` of them; `inside` is the
-  /// number of points in the nodes inside all the slabs: the count of any one such slab is
-  /// inside plus its loose points (what SlabCount returns, without a second walk).
+  /// maxTilt (< pi/2) of n: scanning `candidates` gives the exact extent for every such
+  /// direction. They are the hull vertices of nodes inside disk(c, r) and inside all those
+  /// slabs, and the points of the other nodes that lie in the disk and in some slab, less
+  /// the nodes and points that a point in every slab exceeds along both edges of the cone
+  /// of directions, on both sides (as in DiskConeCandidates). `loose` receives all the
+  /// points of those other nodes; `inside` is the number of points in the nodes inside all
+  /// the slabs: the count of any one such slab is inside plus its loose points (what
+  /// SlabCount returns, without a second walk).
   void TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
-    PointList<2>& out, std::uint32_t& loose, std::uint32_t& inside) const;
-
+    PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside) const;
   /// The points within distance r of c (closed disk, the rounding of r covered), in no
   /// particular order (those of a node inside the disk copied without a test each).
   void PointsWithin(const Vec2& c, double r, PointList<2>& out) const;
