@@ -315,6 +315,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   };
   auto extentAt = [&](double c, double sn) {
     const double spread = half * std::abs(sn);
+    const double inverseC = 1.0 / c; // the margin covers its rounding
     double high = none;
     double lowNegated = none;
     for (std::size_t row = rows; row-- > 0;)
@@ -323,7 +324,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
       {
         continue; // an empty row bounds nothing below it
       }
-      if ((rowHighA[row] + spread) / c + margin < high)
+      if ((rowHighA[row] + spread) * inverseC + margin < high)
       {
         break;
       }
@@ -335,7 +336,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
       {
         continue;
       }
-      if ((rowLowA[row] - spread) / c - margin > -lowNegated)
+      if ((rowLowA[row] - spread) * inverseC - margin > -lowNegated)
       {
         break;
       }
