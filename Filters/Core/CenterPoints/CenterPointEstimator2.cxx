@@ -368,7 +368,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     const double theta = -maxTilt + i * step;
     if (theta == 0.0)
     {
-      continue; // the untilted rectangle, which best holds
+      continue; // the untilted rectangle: best already
     }
     const HullTree2::Extent e = extentAt(w.GridCos[i], w.GridSin[i]);
     if (height(e) < height(best))

@@ -70,6 +70,21 @@ public:
     BoxRange(this->C, this->U2, low, high, low2, high2);
     return Exceeds(this->Upper1, this->Upper2, high1, high2) && Exceeds(this->Lower1, this->Lower2, -low1, -low2);
   }
+  /// Removes the points exceeded on both sides.
+  void DropExceeded(PointList<2>& points) const
+  {
+    std::size_t kept = 0;
+    for (const Vec2& p : points)
+    {
+      double v1, v2;
+      this->Project(p, v1, v2);
+      if (!this->Exceeded(v1, v2))
+      {
+        points[kept++] = p;
+      }
+    }
+    points.resize(kept);
+  }
   /// Takes a point of the set into the extremes; returns which of them (bit 0: highest
   /// along u1, 1: along u2, 2: lowest along u1, 3: along u2) it became.
   unsigned Offer(double v1, double v2)
@@ -335,17 +350,7 @@ void HullTree2::DiskConeCandidates(
   // 346 M instructions, mispredicted branches 2.19 M -> 1.96 M). The points that hold the
   // extent along a direction of the cone are never exceeded along both of its edges, so
   // they stay: the strip is the same.
-  std::size_t kept = 0;
-  for (const Vec2& p : out)
-  {
-    double v1, v2;
-    extremes.Project(p, v1, v2);
-    if (!extremes.Exceeded(v1, v2))
-    {
-      out[kept++] = p;
-    }
-  }
-  out.resize(kept);
+  extremes.DropExceeded(out);
 }
 
 void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
@@ -459,20 +464,9 @@ void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, dou
         candidates.insert(candidates.end(), loose.begin() + before, loose.end());
       }
     });
-  // A point taken before a higher one was found is dropped now in the same way. The
-  // extremes themselves, hull vertices of nodes inside every slab or seeds found there
-  // again, are among the candidates or exceed nothing they are not already.
-  std::size_t kept = 0;
-  for (const Vec2& p : candidates)
-  {
-    double v1, v2;
-    extremes.Project(p, v1, v2);
-    if (!extremes.Exceeded(v1, v2))
-    {
-      candidates[kept++] = p;
-    }
-  }
-  candidates.resize(kept);
+  // A point taken before a higher one was found is dropped now in the same way. A point
+  // that holds an extent stays: one in every slab that exceeded it would hold a higher.
+  extremes.DropExceeded(candidates);
   if (foundMask == 15u)
   {
     seeds.Tree = this->InstanceId;
