@@ -106,6 +106,68 @@ TEST(CenterPoints, RefinedRectangleIsTheExtentOfItsSamples)
   }
 }
 
+// The tilt search (a grid of 33 tilts, then golden sections in the best bracket) skips a
+// grid tilt only when a lower bound on its height reaches the best one: the rectangle it
+// returns is never higher than that of any grid tilt, each computed here by a scan of the
+// samples in the coarse disk.
+TEST(CenterPoints, RefinedHeightIsAtMostThatOfEveryGridTilt)
+{
+  const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
+  for (const double delta : { 0.005, 0.02 })
+  {
+    const PointList<2> samples = truth.Sample(100000, delta, 7);
+    CenterPointParameters parameters;
+    parameters.FeatureSize = 1.1;
+    std::vector<std::uint32_t> ids;
+    for (std::uint32_t i = 0; i < samples.size(); i += 200)
+    {
+      ids.push_back(i);
+    }
+    const CenterPointEstimator<2> estimator(samples, parameters);
+    const std::vector<CoarseNeighbourhood<2>> coarse = estimator.EstimateCoarse(ids);
+    const std::vector<CenterPoint<2>> centers = estimator.Refine(ids, coarse);
+    int higher = 0;
+    double closest = std::numeric_limits<double>::infinity(); // the nearest a grid tilt comes
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+      const Vec2& s = samples[ids[k]];
+      const double radius = coarse[k].Radius * parameters.FeatureSize;
+      const double half = 0.5 * coarse[k].RefinedWidth * parameters.FeatureSize;
+      PointList<2> disk;
+      for (const Vec2& q : samples)
+      {
+        if ((q - s).norm() <= radius)
+        {
+          disk.push_back(q - s);
+        }
+      }
+      const Vec2 n = coarse[k].Normal;
+      const Vec2 t(-n.y(), n.x());
+      const double height = centers[k].Height; // input units, as Refine returns it
+      for (int i = 0; i <= 32; ++i)
+      {
+        const double theta = parameters.MaxTilt * (i / 16.0 - 1.0);
+        const Vec2 d = std::cos(theta) * n + std::sin(theta) * t;
+        const Vec2 side(-d.y(), d.x());
+        double low = std::numeric_limits<double>::infinity();
+        double high = -low;
+        for (const Vec2& q : disk)
+        {
+          if (std::abs(q.dot(side)) <= half)
+          {
+            low = std::min(low, q.dot(d));
+            high = std::max(high, q.dot(d));
+          }
+        }
+        higher += height > (high - low) + 1e-9 * radius ? 1 : 0;
+        closest = std::min(closest, (high - low) - height);
+      }
+    }
+    EXPECT_EQ(higher, 0) << "delta " << delta << ": a grid tilt was lower than the result";
+    EXPECT_LT(closest, 1e-6) << "delta " << delta << ": no grid tilt comes near the result";
+  }
+}
+
 // The bound the lazy curve pruning rests on: refined(s)'s centre is within half the coarse
 // strip's width of s, along an axis within MaxTilt of the strip normal; and EstimateCoarse
 // then Refine is Estimate, bit for bit.
