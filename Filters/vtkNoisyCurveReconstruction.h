@@ -116,7 +116,7 @@ public:
    * densified curves (port 2). Off: refined(s) only for the selected samples and for
    * those whose centre may lie on either side of a selected centre's pruning circle (a
    * bound from coarse(s) decides the others): the same curves on port 0, bit for bit,
-   * 1.2-2.5x faster at 1e5-1e6 samples (README); port 1 holds the refined centres only,
+   * 1.5-2.6x faster at 1e5-1e6 samples (README); port 1 holds the refined centres only,
    * port 2 is empty.
    */
   vtkSetMacro(EstimateAllCenters, bool);

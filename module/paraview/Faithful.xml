@@ -194,7 +194,7 @@
           On (default): every sample's centre point is estimated (the Centers output) and
           the densified curves are made. Off: refined(s) is computed only for the selected
           samples and for those whose centre may lie on either side of a selected
-          centre's pruning circle; the Curves output is the same, bit for bit, 1.2 to 2.5
+          centre's pruning circle; the Curves output is the same, bit for bit, 1.5 to 2.6
           times faster at 1e5 to 1e6 samples; Centers holds only the refined centres and the densified output
           is empty.
         </Documentation>
