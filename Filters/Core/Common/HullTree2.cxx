@@ -129,6 +129,53 @@ private:
   double Margin;
   Highest Upper1, Upper2, Lower1, Lower2; // the lower side's projections negated
 };
+
+/// Calls f(p) for the vertices of a counterclockwise convex polygon that are the highest
+/// along some direction of the cone or of the opposite cone: as a direction turns
+/// counterclockwise from the cone's edge u1 to its edge u2, the highest vertex moves
+/// counterclockwise from the highest along u1 to the highest along u2, so they are two
+/// arcs (~5 of a node's ~15 hull vertices at a narrow cone). The highest projection along
+/// every direction of either cone is one of theirs.
+template <class F>
+void ForEachConeArcVertex(const Vec2* polygon, std::uint32_t count, const ConeExtremes& cone, F&& f)
+{
+  if (count <= 3)
+  {
+    for (std::uint32_t k = 0; k < count; ++k)
+    {
+      f(polygon[k]);
+    }
+    return;
+  }
+  std::uint32_t high1 = 0, high2 = 0, low1 = 0, low2 = 0;
+  double v1, v2;
+  cone.Project(polygon[0], v1, v2);
+  double highest1 = v1, highest2 = v2, lowest1 = v1, lowest2 = v2;
+  for (std::uint32_t k = 1; k < count; ++k)
+  {
+    cone.Project(polygon[k], v1, v2);
+    high1 = v1 > highest1 ? k : high1;
+    highest1 = std::max(highest1, v1);
+    high2 = v2 > highest2 ? k : high2;
+    highest2 = std::max(highest2, v2);
+    low1 = v1 < lowest1 ? k : low1;
+    lowest1 = std::min(lowest1, v1);
+    low2 = v2 < lowest2 ? k : low2;
+    lowest2 = std::min(lowest2, v2);
+  }
+  auto arc = [&](std::uint32_t from, std::uint32_t to) {
+    for (std::uint32_t k = from;; k = k + 1 == count ? 0 : k + 1)
+    {
+      f(polygon[k]);
+      if (k == to)
+      {
+        break;
+      }
+    }
+  };
+  arc(high1, high2);
+  arc(low1, low2); // the highest along -u1 to the highest along -u2
+}
 } // namespace
 
 void ConvexHull2(PointList<2>& points, PointList<2>& hull)
@@ -339,10 +386,7 @@ void HullTree2::DiskConeCandidates(
     [&](const Node& node) { return extremes.Exceeded(node.Low, node.High) ? Region::Outside : Region::Inside; },
     [](const Vec2&) { return true; },
     [&](const Node& node) {
-      for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
-      {
-        offer(this->Hulls[h]);
-      }
+      ForEachConeArcVertex(this->Hulls.data() + node.HullBegin, node.HullEnd - node.HullBegin, extremes, offer);
     },
     offer);
   // A point taken before a higher one was found is dropped now in the same way: fewer
@@ -430,18 +474,19 @@ void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, dou
       {
         return;
       }
-      candidates.insert(candidates.end(), this->Hulls.begin() + node.HullBegin, this->Hulls.begin() + node.HullEnd);
       double aLow, aHigh, bLow, bHigh;
       BoxRange(c, n, node.Low, node.High, aLow, aHigh);
       BoxRange(c, t0, node.Low, node.High, bLow, bHigh);
-      if (std::max(std::abs(aLow), std::abs(aHigh)) * sinMax + std::max(std::abs(bLow), std::abs(bHigh)) <=
-        half - margin)
-      {
-        for (std::uint32_t h = node.HullBegin; h < node.HullEnd; ++h)
-        {
-          offer(this->Hulls[h]);
-        }
-      }
+      const bool inEvery =
+        std::max(std::abs(aLow), std::abs(aHigh)) * sinMax + std::max(std::abs(bLow), std::abs(bHigh)) <= half - margin;
+      ForEachConeArcVertex(
+        this->Hulls.data() + node.HullBegin, node.HullEnd - node.HullBegin, extremes, [&](const Vec2& p) {
+          candidates.push_back(p);
+          if (inEvery)
+          {
+            offer(p);
+          }
+        });
     },
     [&](const Node& node) {
       // A leaf the boundary crosses: its points in the disk and in some slab count.
