@@ -42,8 +42,10 @@ public:
   /// projects higher along both edges of the cone (then along all of it: a box's support
   /// function is convex, a point's linear), on both sides; the seeds that lie in the disk
   /// (any points of the set, e.g. the previous query's hull) are found first and returned
-  /// too. Exact for those directions: a minimum-width strip of the result whose normal
-  /// lies within the cone is the strip of the points in the disk.
+  /// too. Of a node inside the disk only the hull vertices highest along some direction of
+  /// either cone are taken (two arcs of its hull). Exact for those directions: a
+  /// minimum-width strip of the result whose normal lies within the cone is the strip of
+  /// the points in the disk.
   void DiskConeCandidates(const Vec2& c, double r, const Vec2& n, double halfAngle, const PointList<2>& seeds,
     PointList<2>& out) const;
 
@@ -59,7 +61,8 @@ public:
   /// |p - c| <= r and |<p - c, perp(d)>| <= half) of every slab whose direction d is within
   /// maxTilt (< pi/2) of n: scanning `candidates` gives the exact extent for every such
   /// direction. They are the hull vertices of nodes inside disk(c, r) and inside all those
-  /// slabs, and the points of the other nodes that lie in the disk and in some slab, less
+  /// slabs that are highest along some such direction or its opposite (two arcs of each
+  /// hull), and the points of the other nodes that lie in the disk and in some slab, less
   /// the nodes and points that a point in every slab exceeds along both edges of the cone
   /// of directions, on both sides (as in DiskConeCandidates). `loose` receives all the
   /// points of those other nodes; `inside` is the number of points in the nodes inside all
@@ -67,6 +70,7 @@ public:
   /// SlabCount returns, without a second walk).
   void TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
     PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside) const;
+
   /// The points within distance r of c (closed disk, the rounding of r covered), in no
   /// particular order (those of a node inside the disk copied without a test each).
   void PointsWithin(const Vec2& c, double r, PointList<2>& out) const;
