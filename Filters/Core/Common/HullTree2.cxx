@@ -17,7 +17,6 @@ namespace
 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 
-/// Squared distance from c to the box (0 inside).
 /// Squared distance from c to the farthest box corner.
 inline double BoxFarthest2(const Vec2& c, const Vec2& low, const Vec2& high)
 {
