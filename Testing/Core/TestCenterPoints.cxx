@@ -14,6 +14,20 @@
 using namespace faithful;
 namespace samples = faithful::testing;
 
+namespace
+{
+/// Ids 0, stride, 2 stride, ... below count.
+std::vector<std::uint32_t> EveryNth(std::size_t count, std::uint32_t stride)
+{
+  std::vector<std::uint32_t> ids;
+  for (std::uint32_t i = 0; i < count; i += stride)
+  {
+    ids.push_back(i);
+  }
+  return ids;
+}
+} // namespace
+
 TEST(CenterPoints, InitialCountFollowsTheThesis)
 {
   // ln^(1+omega) n for curves, ln^omega n for surfaces.
@@ -65,7 +79,10 @@ TEST(CenterPoints, RefinedRectangleIsTheExtentOfItsSamples)
   // width of the axis through s must span exactly its height along the axis, centred at
   // the centre point. This pins the search structures (hull tree, candidate gathering,
   // bucketed scans) to a scan of every sample, at small and at large noise (where the
-  // normal coordinates of the candidates have gaps).
+  // normal coordinates of the candidates have gaps). And the tilt search (a grid of 33
+  // tilts, then golden sections in the best bracket), which skips a grid tilt only when a
+  // lower bound on its height reaches the best one, returns a rectangle no higher than
+  // that of any grid tilt, each scanned here.
   const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
   for (const double delta : { 0.005, 0.02 })
   {
@@ -73,96 +90,57 @@ TEST(CenterPoints, RefinedRectangleIsTheExtentOfItsSamples)
     const PointList<2> samples = truth.Sample(200000, delta, 5);
     CenterPointParameters parameters;
     parameters.FeatureSize = 1.1;
-    std::vector<std::uint32_t> ids;
-    for (std::uint32_t i = 0; i < samples.size(); i += 100)
-    {
-      ids.push_back(i);
-    }
-    const auto centers = CenterPointEstimator<2>(samples, parameters).Estimate(ids);
+    const std::vector<std::uint32_t> ids = EveryNth(samples.size(), 100);
+    const CenterPointEstimator<2> estimator(samples, parameters);
+    const auto centers = estimator.Estimate(ids);
+    const auto coarse = estimator.EstimateCoarse(ids);
     int mismatches = 0;
+    int higher = 0; // grid tilts lower than the result
+    double closest = std::numeric_limits<double>::infinity(); // the nearest a grid tilt comes
     for (std::size_t k = 0; k < ids.size(); ++k)
     {
       const std::size_t i = ids[k];
       const CenterPoint<2>& c = centers[k];
-      const Vec2 axis = c.Normal;
-      const Vec2 side(-axis.y(), axis.x());
-      double low = std::numeric_limits<double>::infinity();
-      double high = -low;
-      for (const Vec2& q : samples)
-      {
-        const Vec2 d = q - samples[i];
-        if (d.norm() <= c.CoarseRadius && std::abs(d.dot(side)) <= 0.5 * c.Width)
-        {
-          low = std::min(low, d.dot(axis));
-          high = std::max(high, d.dot(axis));
-        }
-      }
-      const double tolerance = 1e-9 * c.CoarseRadius;
-      const bool same = std::abs((high - low) - c.Height) <= tolerance &&
-        (c.Center - (samples[i] + 0.5 * (low + high) * axis)).norm() <= tolerance;
-      mismatches += same ? 0 : 1;
-    }
-    EXPECT_EQ(mismatches, 0) << "delta " << delta;
-  }
-}
-
-// The tilt search (a grid of 33 tilts, then golden sections in the best bracket) skips a
-// grid tilt only when a lower bound on its height reaches the best one: the rectangle it
-// returns is never higher than that of any grid tilt, each computed here by a scan of the
-// samples in the coarse disk.
-TEST(CenterPoints, RefinedHeightIsAtMostThatOfEveryGridTilt)
-{
-  const samples::CurveSet truth({ samples::Ellipse(Vec2::Zero(), 2.0, 1.0) });
-  for (const double delta : { 0.005, 0.02 })
-  {
-    const PointList<2> samples = truth.Sample(100000, delta, 7);
-    CenterPointParameters parameters;
-    parameters.FeatureSize = 1.1;
-    std::vector<std::uint32_t> ids;
-    for (std::uint32_t i = 0; i < samples.size(); i += 200)
-    {
-      ids.push_back(i);
-    }
-    const CenterPointEstimator<2> estimator(samples, parameters);
-    const std::vector<CoarseNeighbourhood<2>> coarse = estimator.EstimateCoarse(ids);
-    const std::vector<CenterPoint<2>> centers = estimator.Refine(ids, coarse);
-    int higher = 0;
-    double closest = std::numeric_limits<double>::infinity(); // the nearest a grid tilt comes
-    for (std::size_t k = 0; k < ids.size(); ++k)
-    {
-      const Vec2& s = samples[ids[k]];
-      const double radius = coarse[k].Radius * parameters.FeatureSize;
-      const double half = 0.5 * coarse[k].RefinedWidth * parameters.FeatureSize;
+      // The samples of coarse(s), relative to s.
       PointList<2> disk;
       for (const Vec2& q : samples)
       {
-        if ((q - s).norm() <= radius)
+        if ((q - samples[i]).norm() <= c.CoarseRadius)
         {
-          disk.push_back(q - s);
+          disk.push_back(q - samples[i]);
         }
       }
-      const Vec2 n = coarse[k].Normal;
-      const Vec2 t(-n.y(), n.x());
-      const double height = centers[k].Height; // input units, as Refine returns it
-      for (int i = 0; i <= 32; ++i)
-      {
-        const double theta = parameters.MaxTilt * (i / 16.0 - 1.0);
-        const Vec2 d = std::cos(theta) * n + std::sin(theta) * t;
-        const Vec2 side(-d.y(), d.x());
-        double low = std::numeric_limits<double>::infinity();
-        double high = -low;
-        for (const Vec2& q : disk)
+      // Height of the rectangle along `axis` and its middle.
+      auto extent = [&](const Vec2& axis, double& low, double& high) {
+        const Vec2 side(-axis.y(), axis.x());
+        low = std::numeric_limits<double>::infinity();
+        high = -low;
+        for (const Vec2& d : disk)
         {
-          if (std::abs(q.dot(side)) <= half)
+          if (std::abs(d.dot(side)) <= 0.5 * c.Width)
           {
-            low = std::min(low, q.dot(d));
-            high = std::max(high, q.dot(d));
+            low = std::min(low, d.dot(axis));
+            high = std::max(high, d.dot(axis));
           }
         }
-        higher += height > (high - low) + 1e-9 * radius ? 1 : 0;
-        closest = std::min(closest, (high - low) - height);
+      };
+      double low, high;
+      extent(c.Normal, low, high);
+      const double tolerance = 1e-9 * c.CoarseRadius;
+      const bool same = std::abs((high - low) - c.Height) <= tolerance &&
+        (c.Center - (samples[i] + 0.5 * (low + high) * c.Normal)).norm() <= tolerance;
+      mismatches += same ? 0 : 1;
+      const Vec2 n = coarse[k].Normal;
+      const Vec2 t(-n.y(), n.x());
+      for (int g = 0; g <= 32 && k % 2 == 0; ++g)
+      {
+        const double theta = parameters.MaxTilt * (g / 16.0 - 1.0);
+        extent(std::cos(theta) * n + std::sin(theta) * t, low, high);
+        higher += c.Height > (high - low) + tolerance ? 1 : 0;
+        closest = std::min(closest, (high - low) - c.Height);
       }
     }
+    EXPECT_EQ(mismatches, 0) << "delta " << delta;
     EXPECT_EQ(higher, 0) << "delta " << delta << ": a grid tilt was lower than the result";
     EXPECT_LT(closest, 1e-6) << "delta " << delta << ": no grid tilt comes near the result";
   }
