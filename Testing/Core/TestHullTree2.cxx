@@ -138,7 +138,8 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
     const double maxTilt = 0.3;
     PointList<2> loose;
     std::uint32_t inside = 0;
-    tree.TiltedSlabCandidates(c, r, n, half, maxTilt, candidates, loose, inside);
+    PointList<2> inEvery;
+    tree.TiltedSlabCandidates(c, r, n, half, maxTilt, candidates, loose, inside, inEvery);
     fewer += candidates.size() < loose.size() ? 1 : 0;
     for (int k = 0; k <= 12; ++k)
     {
@@ -161,6 +162,11 @@ TEST(HullTree2, TiltedSlabCandidatesAndSlabCountMatchAScan)
       ASSERT_FALSE(truth.empty());
       EXPECT_EQ(Highest(found, c, d), Highest(truth, c, d)) << query << " " << k;
       EXPECT_EQ(Highest(found, c, -d), Highest(truth, c, -d)) << query << " " << k;
+      // The points in every slab are in this one: they bound its extent from inside.
+      ASSERT_EQ(inEvery.size(), 4u) << query;
+      EXPECT_EQ(inSlab(inEvery).size(), 4u) << query << " " << k;
+      EXPECT_LE(Highest({ inEvery[0], inEvery[1] }, c, d), Highest(truth, c, d)) << query << " " << k;
+      EXPECT_LE(Highest({ inEvery[2], inEvery[3] }, c, -d), Highest(truth, c, -d)) << query << " " << k;
       EXPECT_EQ(tree.SlabCount(c, r, d, half), truth.size()) << query << " " << k;
       std::uint32_t count = inside; // the nodes inside every tilted slab, and the loose points
       for (const Vec2& p : loose)

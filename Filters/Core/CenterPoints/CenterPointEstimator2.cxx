@@ -185,7 +185,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   // The samples that can bound any tilted rectangle, once, in the frame (N_s, T_s).
   struct Buffers
   {
-    PointList<2> Candidates, Loose, Unsorted;
+    PointList<2> Candidates, Loose, InEvery, Unsorted;
     std::vector<double> A, B; // the frame coordinates, cell by cell
     std::vector<std::uint32_t> CellOf, CellBegin, Fill;
     std::vector<double> RowLowA, RowHighA;
@@ -196,7 +196,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   PointList<2>& candidates = w.Candidates;
   PointList<2>& loose = w.Loose;
   std::uint32_t inside = 0;
-  index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates, loose, inside);
+  index.TiltedSlabCandidates(s, radius, n, half, maxTilt, candidates, loose, inside, w.InEvery);
   // In cells of a grid over the frame: rows of the normal coordinate a (x), lowest first,
   // each cut into columns of the tangential coordinate b (y). A sample in the slab tilted
   // by theta projects on its direction within (a -+ half |sin theta|) / cos theta, and
@@ -215,17 +215,6 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
   double aHigh = -aLow;
   double bLow = aLow;
   double bHigh = -aLow;
-  // The candidates in every tilted slab count in every extent: the highest and the lowest
-  // of them along the cone's edges and its axis bound the height of any tilt from below
-  // (the grid skips a tilt whose bound already reaches the best height).
-  const double sinMax = std::sin(maxTilt);
-  const double cosMax = std::cos(maxTilt);
-  const std::array<Vec2, 3> probes = { Vec2(cosMax, -sinMax), Vec2(1.0, 0.0), Vec2(cosMax, sinMax) };
-  std::array<Vec2, 3> everyHigh, everyLow;
-  std::array<double, 3> everyHighAlong, everyLowAlong;
-  everyHighAlong.fill(-std::numeric_limits<double>::infinity());
-  everyLowAlong.fill(std::numeric_limits<double>::infinity());
-  const double everyMargin = 1e-12 * (radius + half);
   unsorted.clear();
   for (const Vec2& p : candidates)
   {
@@ -235,37 +224,22 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     aHigh = std::max(aHigh, q.x());
     bLow = std::min(bLow, q.y());
     bHigh = std::max(bHigh, q.y());
-    if (std::abs(q.x()) * sinMax + std::abs(q.y()) <= half - everyMargin)
-    {
-      for (std::size_t k = 0; k < probes.size(); ++k)
-      {
-        const double along = q.dot(probes[k]);
-        if (along > everyHighAlong[k])
-        {
-          everyHighAlong[k] = along;
-          everyHigh[k] = q;
-        }
-        if (along < everyLowAlong[k])
-        {
-          everyLowAlong[k] = along;
-          everyLow[k] = q;
-        }
-      }
-    }
   }
-  const bool bounded = everyHighAlong[0] > -std::numeric_limits<double>::infinity();
-  // At most the height extentAt(c, sn) returns, to the bit: those points are inside its
-  // slab, their projections are computed as it computes them, its scans skip only points
-  // lower than its highest by more than the margin, and rounding is monotone. On the
-  // 10^6-sample ellipse the full estimate's refined(s) 9.45 -> 8.08 s (two threads).
+  // The tree's points in every tilted slab (the highest and the lowest found along the
+  // cone's edges) count in every extent, so they bound the height of any tilt from below:
+  // the grid skips a tilt whose bound exceeds the best height by more than the rounding
+  // of projections made in another order (the margin). On the 10^6-sample ellipse the
+  // full estimate's refined(s) 9.45 -> 8.08 s (two threads).
+  std::array<Vec2, 4> every;
+  const bool bounded = w.InEvery.size() == every.size();
+  for (std::size_t k = 0; k < w.InEvery.size() && bounded; ++k)
+  {
+    every[k] = Vec2((w.InEvery[k] - s).dot(n), (w.InEvery[k] - s).dot(t));
+  }
+  const double boundMargin = 1e-12 * (radius + half);
   auto heightBound = [&](double c, double sn) {
-    double high = -std::numeric_limits<double>::infinity();
-    double low = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k < probes.size(); ++k)
-    {
-      high = std::max(high, everyHigh[k].x() * c + everyHigh[k].y() * sn);
-      low = std::min(low, everyLow[k].x() * c + everyLow[k].y() * sn);
-    }
+    const double high = std::max(every[0].x() * c + every[0].y() * sn, every[1].x() * c + every[1].y() * sn);
+    const double low = std::min(every[2].x() * c + every[2].y() * sn, every[3].x() * c + every[3].y() * sn);
     return high - low;
   };
   constexpr std::size_t columns = 4;
@@ -413,7 +387,7 @@ void RefineNeighbourhood<2>(const NeighbourhoodIndex<2>& index, const Vec2& s,
     {
       continue; // the untilted rectangle: best already
     }
-    if (bounded && heightBound(w.GridCos[i], w.GridSin[i]) >= height(best))
+    if (bounded && heightBound(w.GridCos[i], w.GridSin[i]) > height(best) + boundMargin)
     {
       continue; // cannot be lower than best
     }

@@ -397,10 +397,11 @@ void HullTree2::DiskConeCandidates(
 }
 
 void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
-  PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside) const
+  PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside, PointList<2>& inEvery) const
 {
   candidates.clear();
   loose.clear();
+  inEvery.clear();
   inside = 0;
   // With a = <q - c, n>, b = <q - c, t0>: q is in the slab tilted by theta iff
   // |b cos(theta) - a sin(theta)| <= half, so it is in some slab only if
@@ -511,10 +512,12 @@ void HullTree2::TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, dou
   // A point taken before a higher one was found is dropped now in the same way. A point
   // that holds an extent stays: one in every slab that exceeded it would hold a higher.
   extremes.DropExceeded(candidates);
+  // One point offered is all four extremes at once: none or all are found.
   if (foundMask == 15u)
   {
     seeds.Tree = this->InstanceId;
     seeds.Points = found;
+    inEvery.assign(found.begin(), found.end());
   }
 }
 

@@ -67,9 +67,12 @@ public:
   /// of directions, on both sides (as in DiskConeCandidates). `loose` receives all the
   /// points of those other nodes; `inside` is the number of points in the nodes inside all
   /// the slabs: the count of any one such slab is inside plus its loose points (what
-  /// SlabCount returns, without a second walk).
+  /// SlabCount returns, without a second walk). `inEvery` receives the points in every
+  /// slab (and in the disk) found highest along the cone's edge n rotated by -maxTilt,
+  /// along the one rotated by +maxTilt, lowest along the first and along the second,
+  /// with a margin of 1e-12 (r + half) on the slab test; empty when none was found.
   void TiltedSlabCandidates(const Vec2& c, double r, const Vec2& n, double half, double maxTilt,
-    PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside) const;
+    PointList<2>& candidates, PointList<2>& loose, std::uint32_t& inside, PointList<2>& inEvery) const;
 
   /// The points within distance r of c (closed disk, the rounding of r covered), in no
   /// particular order (those of a node inside the disk copied without a test each).
