@@ -17,15 +17,17 @@
  * Output port 0: one polyline per reconstructed curve through the selected centre
  * points; a closed curve repeats its first point id. Cell data CurveId, Closed; point
  * data SourceSampleId. Field data FeatureSize, FeatureSizeEstimated, NotConverged.
- * Output port 1: every centre point (one vertex each) with arrays Width, Height,
- * InitialRadius, CoarseRadius, CoarseWidth, Normals, Tangent, Selected,
- * CoarseConverged, SourceSampleId, CurveId.
- * Output port 2: the densified curves: the same polylines with every unselected centre
- * point inserted along the edge its sample belongs to (same topology).
+ * Output port 1: the refined centre points (one vertex each; every sample's with
+ * EstimateAllCenters on) with arrays Width, Height, InitialRadius, CoarseRadius,
+ * CoarseWidth, Normals, Tangent, Selected, CoarseConverged, SourceSampleId, CurveId
+ * (-1 for a centre not selected).
+ * Output port 2 (EstimateAllCenters on; empty otherwise): the densified curves: the same
+ * polylines with every unselected centre point inserted along the edge its sample
+ * belongs to (same topology).
  *
- * EstimateAllCenters off skips refined(s) wherever the pruning does not need it: port 0
- * is the same, bit for bit, in 45-75% of the time; port 1 then holds only the
- * refined centres (CurveId -1 for those not selected) and port 2 is empty.
+ * By default (EstimateAllCenters off) refined(s) is computed only where the pruning
+ * needs it: port 0 is the thesis's, bit for bit, in 35-70% of the time of a centre for
+ * every sample (10^6 samples in ~4 s on two cores at noise 0.005).
  */
 #ifndef vtkNoisyCurveReconstruction_h
 #define vtkNoisyCurveReconstruction_h
@@ -112,11 +114,11 @@ public:
 
   ///@{
   /**
-   * On (default, the thesis): the centre point of every sample (port 1) and the
-   * densified curves (port 2). Off: refined(s) only for the selected samples and for
+   * On (the thesis): the centre point of every sample (port 1) and the densified
+   * curves (port 2). Off (default): refined(s) only for the selected samples and for
    * those whose centre may lie on either side of a selected centre's pruning circle (a
    * bound from coarse(s) decides the others): the same curves on port 0, bit for bit,
-   * 1.5-2.6x faster at 1e5-1e6 samples (README); port 1 holds the refined centres only,
+   * 1.5-2.8x faster at 1e5-1e6 samples (README); port 1 holds the refined centres only,
    * port 2 is empty.
    */
   vtkSetMacro(EstimateAllCenters, bool);
@@ -152,7 +154,7 @@ protected:
   double PruningExponent = 1.0 / 3.0;
   int FeatureSizeIterations = 3;
   double PlanarityTolerance = 1e-6;
-  bool EstimateAllCenters = true;
+  bool EstimateAllCenters = false;
   int NumberOfThreads = 0;
   double UsedFeatureSize = 0.0;
 

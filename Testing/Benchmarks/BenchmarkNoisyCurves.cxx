@@ -264,8 +264,8 @@ void Evaluate(const CurveSet& truth, const PointList2& points, const std::vector
   }
 }
 
-/// allCenters: the default (every centre, pruned and densified rows); otherwise
-/// EstimateAllCenters off (the same pruned curves, one row).
+/// allCenters: EstimateAllCenters on (every centre: pruned and densified rows); otherwise
+/// the default, off (the same pruned curves, one row).
 Report RunFaithful(const CurveSet& truth, const PointList2& samples, bool allCenters)
 {
   Report report;
@@ -284,7 +284,7 @@ Report RunFaithful(const CurveSet& truth, const PointList2& samples, bool allCen
   {
     centers.push_back(c.Center);
   }
-  const char* names[2] = { allCenters ? "faithful" : "faithful-lazy", "faithful-dense" };
+  const char* names[2] = { allCenters ? "faithful-all" : "faithful", "faithful-dense" };
   const std::vector<Polyline>* outputs[2] = { &result.Curves, &result.DensifiedCurves };
   report.Count = allCenters ? 2 : 1;
   for (int k = 0; k < report.Count; ++k)
@@ -492,8 +492,8 @@ int main(int argc, char* argv[])
                                 Ellipse(Vec2(0, 0), 2.0, 1.0), Flower(Vec2(6, 0), 1.5, 0.15, 5) }) });
   }
 
-  std::printf("# Faithful ReconstructCurves (defaults, estimated feature size, all threads; faithful-lazy: "
-              "EstimateAllCenters off, the same pruned curves) vs "
+  std::printf("# Faithful ReconstructCurves (defaults, estimated feature size, all threads; faithful-all: "
+              "EstimateAllCenters on, the same pruned curves, and their densified version) vs "
               "CGAL %s Optimal_transportation_reconstruction_2 (single-threaded)\n",
     CGAL_VERSION_STR);
   std::printf("# threads: %u; OTR2 stop: %s; OTR2 up to n = %zu\n", std::thread::hardware_concurrency(),
@@ -514,7 +514,7 @@ int main(int argc, char* argv[])
       for (const double delta : { 0.005, 0.02 })
       {
         const PointList2 samples = shape.Curves->Sample(n, delta, seed);
-        const Report faithfulReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples, true); });
+        const Report faithfulReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples, false); });
         if (!faithfulReport.Ok)
         {
           PrintFailure(shape.Name, n, delta, "faithful", faithfulReport);
@@ -523,14 +523,14 @@ int main(int argc, char* argv[])
         {
           PrintRow(shape.Name, n, delta, faithfulReport.Rows[k]);
         }
-        const Report lazyReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples, false); });
-        if (!lazyReport.Ok)
+        const Report allReport = RunInChild([&] { return RunFaithful(*shape.Curves, samples, true); });
+        if (!allReport.Ok)
         {
-          PrintFailure(shape.Name, n, delta, "faithful-lazy", lazyReport);
+          PrintFailure(shape.Name, n, delta, "faithful-all", allReport);
         }
-        for (int k = 0; k < lazyReport.Count; ++k)
+        for (int k = 0; k < allReport.Count; ++k)
         {
-          PrintRow(shape.Name, n, delta, lazyReport.Rows[k]);
+          PrintRow(shape.Name, n, delta, allReport.Rows[k]);
         }
         if (n > otr2MaxN)
         {

@@ -70,27 +70,30 @@ TEST_P(SmallNoiseTopology, TwentySeedsDefaultParameters)
     std::string why;
     EXPECT_TRUE(samples::MatchesOneToOne(truth, points, r.Curves, &why))
       << "delta " << delta << " seed " << seed << ": " << why << " (feature size " << r.FeatureSize << ")";
-    // The densified output has the same topology.
-    EXPECT_EQ(r.DensifiedCurves.size(), r.Curves.size());
   }
 }
 INSTANTIATE_TEST_SUITE_P(Thesis, SmallNoiseTopology, ::testing::Values(0.001, 0.005));
 
 // Guarantee (i): every output vertex within delta/4 of the curve at n = 1e5, and the
-// error decreasing with n.
+// error decreasing with n. With every centre (the default's curves are the same, bit for
+// bit: LazyPruningSelectsTheSameCentresBitForBit), so that the densified curves are made
+// too; they have the same topology.
 TEST(CurveReconstruction, VertexErrorDecreasesWithN)
 {
   const CurveSet truth = ThreeCurves();
+  CurveReconstructionParameters all;
+  all.EstimateAllCenters = true;
   for (const double delta : { 0.001, 0.005 })
   {
     double previous = 1e300;
     for (const std::size_t n : { 3000, 10000, 30000, 100000 })
     {
       const PointList<2> samples = truth.Sample(n, delta, 11);
-      const CurveReconstructionResult r = ReconstructCurves(samples, {});
+      const CurveReconstructionResult r = ReconstructCurves(samples, all);
       const double error = MaxVertexError(truth, Centers(r), r.Curves);
       std::string why;
       EXPECT_TRUE(samples::MatchesOneToOne(truth, Centers(r), r.Curves, &why)) << why;
+      EXPECT_TRUE(samples::MatchesOneToOne(truth, Centers(r), r.DensifiedCurves, &why)) << "densified: " << why;
       std::printf("delta %.3f n %6zu: max vertex error %.3g (delta/4 = %.3g), densified %.3g, %zu vertices\n", delta, n,
         error, delta / 4, MaxVertexError(truth, Centers(r), r.DensifiedCurves), r.Pruning.Selected.size());
       EXPECT_LT(error, previous * 1.05) << "n " << n;
@@ -151,6 +154,7 @@ TEST(CurveReconstruction, LazyPruningSelectsTheSameCentresBitForBit)
     const PointList<2> samples = truth.Sample(c.N, c.Delta, c.Seed);
     CurveReconstructionParameters all;
     all.Estimation.FeatureSize = c.FeatureSize;
+    all.EstimateAllCenters = true;
     CurveReconstructionParameters lazy = all;
     lazy.EstimateAllCenters = false;
     const CurveReconstructionResult a = ReconstructCurves(samples, all);

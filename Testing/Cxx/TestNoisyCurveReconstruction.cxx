@@ -47,8 +47,10 @@ int TestNoisyCurveReconstruction(int, char*[])
   int failures = 0;
   {
     auto input = faithful_test::ReadPointFile("three_curves_n4000_d0.005.xy");
+    // Every centre (the thesis) first: ports 1 and 2 against their baselines.
     vtkNew<vtkNoisyCurveReconstruction> filter;
     filter->SetInputData(input);
+    filter->EstimateAllCentersOn();
     filter->Update();
     vtkPolyData* curves = filter->GetOutput(0);
     vtkPolyData* centers = filter->GetOutput(1);
@@ -75,11 +77,11 @@ int TestNoisyCurveReconstruction(int, char*[])
     failures += faithful_test::CompareWithBaseline(centers, "NoisyCurves_ThreeCurves_Centers", centerTolerance);
     failures += faithful_test::CompareWithBaseline(dense, "NoisyCurves_ThreeCurves_Densified");
 
-    // EstimateAllCenters off: the same curves against the same baseline, fewer centres
-    // (each with its own sample id and a selected flag), no densified output.
+    // The default, EstimateAllCenters off: the same curves against the same baseline,
+    // fewer centres (each with its own sample id and a selected flag), no densified output.
     vtkNew<vtkNoisyCurveReconstruction> lazy;
     lazy->SetInputData(input);
-    lazy->EstimateAllCentersOff();
+    failures += !Check(!lazy->GetEstimateAllCenters(), "EstimateAllCenters is off by default");
     lazy->Update();
     failures += faithful_test::CompareWithBaseline(lazy->GetOutput(0), "NoisyCurves_ThreeCurves_Curves");
     vtkPolyData* refined = lazy->GetOutput(1);

@@ -40,7 +40,7 @@ struct Outcome
   vtkIdType Centers = 0;
 };
 
-/// Every case runs twice: with the default EstimateAllCenters and without it.
+/// Every case runs twice: with EstimateAllCenters on and off (the default).
 bool estimateAllCenters = true;
 
 Outcome Run(vtkPolyData* input, const std::function<void(vtkNoisyCurveReconstruction*)>& setup = nullptr)

@@ -6,8 +6,9 @@
 Input: 3000 samples of the circle of radius 2 in z = 0, each moved along the radius by
 uniform noise in [-0.01, 0.01] (fixed seed), made by a Programmable Source.
 Checks: output port 0 ("Curves") is one closed polyline whose points all lie within
-0.01 of the circle; output port 1 ("Center Points") has one point per sample and a
-"Selected" point array. No rendering: pvbatch aborts on rendering without X.
+0.01 of the circle; output port 1 ("Center Points") has a "Selected" point array and,
+by default, fewer points than samples; with Estimate All Centers on, the same curve, one
+centre per sample, the same selection and one densified polyline on port 2. No rendering: pvbatch aborts on rendering without X.
 Exits 0 on success, 1 with a message on stderr otherwise.
 """
 import builtins
@@ -75,16 +76,17 @@ def check_curves(curves):
     return len(ids) - 1, worst
 
 
-def check_centers(centers):
-    """Port 1: one centre point per sample, with a Selected point array."""
+def check_centers(centers, every):
+    """Port 1: one centre point per sample (every) or fewer, with a Selected point array."""
     check(centers is not None, "port 1 (Center Points): nothing fetched")
-    check(centers.GetNumberOfPoints() == SAMPLES,
-        "port 1 (Center Points): %d points, expected %d" % (centers.GetNumberOfPoints(), SAMPLES))
+    count = centers.GetNumberOfPoints()
+    check(count == SAMPLES if every else 0 < count < SAMPLES // 2,
+        "port 1 (Center Points): %d points of %d samples (Estimate All Centers %d)" % (count, SAMPLES, every))
     selected = centers.GetPointData().GetArray("Selected")
     check(selected is not None, "port 1 (Center Points): no \"Selected\" point array")
-    check(selected.GetNumberOfTuples() == SAMPLES,
-        "port 1 (Center Points): \"Selected\" has %d tuples, expected %d" % (selected.GetNumberOfTuples(), SAMPLES))
-    kept = builtins.sum(1 for i in range(SAMPLES) if selected.GetTuple1(i) != 0)
+    check(selected.GetNumberOfTuples() == count,
+        "port 1 (Center Points): \"Selected\" has %d tuples, expected %d" % (selected.GetNumberOfTuples(), count))
+    kept = builtins.sum(1 for i in range(count) if selected.GetTuple1(i) == 1)
     check(kept > 0, "port 1 (Center Points): no centre point is Selected")
     return kept
 
@@ -115,10 +117,21 @@ def main(argv):
         % (None if samples is None else samples.GetNumberOfPoints(), SAMPLES))
 
     reconstruction = namespace["NoisyCurveReconstruction"](registrationName="Reconstruction", Input=source)
+    check(reconstruction.EstimateAllCenters == 0, "Estimate All Centers is not off by default")
     reconstruction.UpdatePipeline()
 
     curve_points, worst = check_curves(servermanager.Fetch(reconstruction, idx=0))
-    kept = check_centers(servermanager.Fetch(reconstruction, idx=1))
+    kept = check_centers(servermanager.Fetch(reconstruction, idx=1), False)
+    # Every centre (the thesis): one per sample, the same selection, the densified curve.
+    reconstruction.EstimateAllCenters = 1
+    reconstruction.UpdatePipeline()
+    check(check_curves(servermanager.Fetch(reconstruction, idx=0))[0] == curve_points,
+        "Estimate All Centers on changed the curve")
+    check(check_centers(servermanager.Fetch(reconstruction, idx=1), True) == kept,
+        "Estimate All Centers on changed the selection")
+    dense = servermanager.Fetch(reconstruction, idx=2)
+    check(dense is not None and dense.GetNumberOfLines() == 1,
+        "port 2 (Densified Curves): not one polyline with Estimate All Centers on")
     print("FaithfulPlugin: one closed curve through %d centre points (%d selected of %d), "
           "largest distance to the circle %.3g" % (curve_points, kept, SAMPLES, worst))
     return 0

@@ -23,8 +23,10 @@ def read_points(name):
 
 def main():
     sample = read_points("three_curves_n4000_d0.005.xy")
+    # Every centre (the thesis), then the default below.
     f = vtkNoisyCurveReconstruction()
     f.SetInputData(sample)
+    f.EstimateAllCentersOn()
     f.Update()
     curves = f.GetOutput(0)
     failures = []
@@ -45,13 +47,15 @@ def main():
             failures.append("missing centre array " + name)
     if not 0.4 < f.GetUsedFeatureSize() < 2.5:
         failures.append("feature size estimate %g far from 1" % f.GetUsedFeatureSize())
-    # EstimateAllCenters off: the same curve points, fewer centres, no densified output.
+    if f.GetOutput(2).GetNumberOfLines() != 3:
+        failures.append("EstimateAllCenters on: %d densified curves" % f.GetOutput(2).GetNumberOfLines())
+    # The default, EstimateAllCenters off: the same curve points, fewer centres, no
+    # densified output.
     lazy = vtkNoisyCurveReconstruction()
     lazy.SetInputData(sample)
-    lazy.EstimateAllCentersOff()
-    lazy.Update()
     if lazy.GetEstimateAllCenters():
-        failures.append("EstimateAllCentersOff did not switch the property")
+        failures.append("EstimateAllCenters is on by default")
+    lazy.Update()
     same = lazy.GetOutput(0).GetNumberOfPoints() == curves.GetNumberOfPoints() and all(
         lazy.GetOutput(0).GetPoint(i) == curves.GetPoint(i) for i in range(curves.GetNumberOfPoints()))
     if not same:

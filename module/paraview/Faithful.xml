@@ -19,9 +19,10 @@
         feature size (Feature Size; 0 estimates it). The result does not depend on the
         position, orientation or scale of the input. Output ports: Curves (one polyline
         per curve through the selected centre points, a closed curve repeating its first
-        point), Center Points (every centre point, one vertex each, with Width, Height,
-        Selected and the other per-sample arrays), Densified Curves (the same polylines
-        with every unselected centre point inserted along its edge).
+        point), Center Points (the refined centre points, one vertex each, with Width,
+        Height, Selected and the other per-sample arrays: every sample's with Estimate
+        All Centers on), Densified Curves (with Estimate All Centers on: the same
+        polylines with every unselected centre point inserted along its edge).
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -185,18 +186,18 @@
                          command="SetEstimateAllCenters"
                          label="Estimate All Centers"
                          number_of_elements="1"
-                         default_values="1"
-                         panel_visibility="advanced">
+                         default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation
-            short_help="A centre point for every sample (the thesis)."
-            long_help="On: the centre point of every sample (Centers output) and the densified curves. Off: only the centres the pruning needs; the same curves, faster.">
-          On (default): every sample's centre point is estimated (the Centers output) and
-          the densified curves are made. Off: refined(s) is computed only for the selected
-          samples and for those whose centre may lie on either side of a selected
-          centre's pruning circle; the Curves output is the same, bit for bit, 1.5 to 2.6
-          times faster at 1e5 to 1e6 samples; Centers holds only the refined centres and the densified output
-          is empty.
+            short_help="A centre point for every sample (the thesis) and the densified curves."
+            long_help="On: the centre point of every sample (Centers output) and the densified curves. Off (default): only the centres the pruning needs; the same curves, faster.">
+          Off (default): refined(s) is computed only for the selected samples and for
+          those whose centre may lie on either side of a selected centre's pruning
+          circle; the Curves output is the thesis's, bit for bit, 1.5 to 2.8 times faster
+          than with every centre at 1e5 to 1e6 samples; Centers holds only the refined
+          centres and the densified output is empty. On (the thesis): every sample's
+          centre point is estimated (the Centers output) and the densified curves are
+          made.
         </Documentation>
       </IntVectorProperty>
 
@@ -225,15 +226,17 @@
       </OutputPort>
       <OutputPort index="1" name="Center Points">
         <Documentation>
-          Every centre point, one vertex each, with point data Width, Height,
-          InitialRadius, CoarseRadius, CoarseWidth, Normals, Tangent, Selected,
-          CoarseConverged, SourceSampleId and CurveId.
+          The refined centre points (every sample's with Estimate All Centers on), one
+          vertex each, with point data Width, Height, InitialRadius, CoarseRadius,
+          CoarseWidth, Normals, Tangent, Selected, CoarseConverged, SourceSampleId and
+          CurveId.
         </Documentation>
       </OutputPort>
       <OutputPort index="2" name="Densified Curves">
         <Documentation>
-          The curves of the first output with every unselected centre point inserted
-          along the edge its sample belongs to (same topology).
+          With Estimate All Centers on (empty otherwise): the curves of the first
+          output with every unselected centre point inserted along the edge its sample
+          belongs to (same topology).
         </Documentation>
       </OutputPort>
 

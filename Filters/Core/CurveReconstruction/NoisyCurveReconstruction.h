@@ -23,13 +23,14 @@ struct CurveReconstructionParameters
   /// Pruning radius = FeatureSize * (width / FeatureSize)^PruningExponent (thesis: 1/3).
   double PruningExponent = 1.0 / 3.0;
   /// true: the centre point of every sample (the thesis; needed for DensifiedCurves and
-  /// for a centre per sample). false: only the centres that decide the pruning — a sample
+  /// for a centre per sample). false (default: 10^6 samples in ~4 s instead of ~11, the
+  /// same curves; as vtkCoconeNoisySurface): only the centres that decide the pruning — a sample
   /// is refined when it is selected, or when a bound on its centre (within half the coarse
   /// strip's width of the sample, along an axis within MaxTilt of the strip normal) cannot
   /// tell whether it lies in a selected centre's pruning circle. The same samples are
   /// selected, with the same centres, curves and SampleOwner, bit for bit; Centers holds
   /// the refined centres only (CenterSample: whose), DensifiedCurves is empty.
-  bool EstimateAllCenters = true;
+  bool EstimateAllCenters = false;
   /// Rounds of the feature-size estimate when FeatureSize <= 0.
   int FeatureSizeIterations = 3;
   /// The estimate's pilot reconstructions use at most this many samples (every k-th):
