@@ -4,10 +4,12 @@
  * @brief   Closed curves from noisy planar samples (Poon's thesis, chapters 2-3).
  *
  * Every input point is a noisy sample of one of several disjoint smooth closed curves
- * lying in a plane. For each sample a centre point is estimated from three
- * neighbourhoods (initial disk, coarse disk grown with its minimum-width strip, refined
- * rectangle rotated within MaxTiltAngle of the strip normal); centre points are pruned
- * by decreasing width with the width^(1/3) rule and NN-crust joins the survivors.
+ * lying in a plane. A centre point is estimated from three neighbourhoods (initial
+ * disk, coarse disk grown with its minimum-width strip, refined rectangle rotated within
+ * MaxTiltAngle of the strip normal): the first two for every sample, the refined one
+ * where the pruning needs it (for every sample with EstimateAllCenters on); centre points
+ * are pruned by decreasing width with the width^(1/3) rule and NN-crust joins the
+ * survivors.
  *
  * Lengths are measured in units of the minimum local feature size, FeatureSize
  * (0 = estimate it from the data: see README). The output does not depend on the

@@ -62,6 +62,8 @@ TEST_P(SmallNoiseTopology, TwentySeedsDefaultParameters)
   const double delta = GetParam();
   const CurveSet truth = ThreeCurves();
   const CurveReconstructionParameters parameters; // defaults, feature size estimated
+  CurveReconstructionParameters all = parameters;
+  all.EstimateAllCenters = true;
   for (unsigned seed = 1; seed <= 20; ++seed)
   {
     const PointList<2> samples = truth.Sample(10000, delta, seed);
@@ -70,6 +72,10 @@ TEST_P(SmallNoiseTopology, TwentySeedsDefaultParameters)
     std::string why;
     EXPECT_TRUE(samples::MatchesOneToOne(truth, points, r.Curves, &why))
       << "delta " << delta << " seed " << seed << ": " << why << " (feature size " << r.FeatureSize << ")";
+    // With every centre the densified curves have the same topology.
+    const CurveReconstructionResult d = ReconstructCurves(samples, all);
+    EXPECT_TRUE(samples::MatchesOneToOne(truth, Centers(d), d.DensifiedCurves, &why))
+      << "delta " << delta << " seed " << seed << ", densified: " << why;
   }
 }
 INSTANTIATE_TEST_SUITE_P(Thesis, SmallNoiseTopology, ::testing::Values(0.001, 0.005));

@@ -115,7 +115,9 @@ int TestNoisyCurveReconstruction(int, char*[])
   }
   {
     // A real 2%-noise silhouette with 170 samples: far below the n the thesis needs, so
-    // the feature size is given (0.2 of the bounding-box diagonal) and Rho relaxed.
+    // the feature size is given (0.2 of the bounding-box diagonal) and Rho relaxed. Only
+    // port 0 is checked, with the default EstimateAllCenters (off; the curves are the
+    // same with it on, as the three-curve case above checks).
     auto input = faithful_test::ReadPointFile("apple_2percent_noise.txt");
     vtkNew<vtkNoisyCurveReconstruction> filter;
     filter->SetInputData(input);

@@ -7,8 +7,9 @@ Input: 3000 samples of the circle of radius 2 in z = 0, each moved along the rad
 uniform noise in [-0.01, 0.01] (fixed seed), made by a Programmable Source.
 Checks: output port 0 ("Curves") is one closed polyline whose points all lie within
 0.01 of the circle; output port 1 ("Center Points") has a "Selected" point array and,
-by default, fewer points than samples; with Estimate All Centers on, the same curve, one
-centre per sample, the same selection and one densified polyline on port 2. No rendering: pvbatch aborts on rendering without X.
+by default, fewer points than samples, and port 2 is empty; with Estimate All Centers
+on, the same curve, one centre per sample, the same selection and one densified
+polyline on port 2. No rendering: pvbatch aborts on rendering without X.
 Exits 0 on success, 1 with a message on stderr otherwise.
 """
 import builtins
@@ -120,13 +121,21 @@ def main(argv):
     check(reconstruction.EstimateAllCenters == 0, "Estimate All Centers is not off by default")
     reconstruction.UpdatePipeline()
 
-    curve_points, worst = check_curves(servermanager.Fetch(reconstruction, idx=0))
+    curves = servermanager.Fetch(reconstruction, idx=0)
+    curve_points, worst = check_curves(curves)
     kept = check_centers(servermanager.Fetch(reconstruction, idx=1), False)
-    # Every centre (the thesis): one per sample, the same selection, the densified curve.
+    empty = servermanager.Fetch(reconstruction, idx=2)
+    check(empty is not None and empty.GetNumberOfPoints() == 0,
+        "port 2 (Densified Curves): not empty by default")
+    # Every centre (the thesis): the same curve, one centre per sample, the same selection,
+    # the densified curve.
     reconstruction.EstimateAllCenters = 1
     reconstruction.UpdatePipeline()
-    check(check_curves(servermanager.Fetch(reconstruction, idx=0))[0] == curve_points,
-        "Estimate All Centers on changed the curve")
+    again = servermanager.Fetch(reconstruction, idx=0)
+    check_curves(again)
+    check([again.GetPoint(i) for i in range(again.GetNumberOfPoints())]
+          == [curves.GetPoint(i) for i in range(curves.GetNumberOfPoints())],
+          "Estimate All Centers on changed the curve's points")
     check(check_centers(servermanager.Fetch(reconstruction, idx=1), True) == kept,
         "Estimate All Centers on changed the selection")
     dense = servermanager.Fetch(reconstruction, idx=2)

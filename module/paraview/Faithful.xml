@@ -11,9 +11,11 @@
           short_help="Closed curves from noisy planar samples."
           long_help="Reconstructs the closed curves sampled, with noise, by the points of a planar point set (Poon's thesis, chapters 2-3).">
         Every input point is a noisy sample of one of several disjoint smooth closed
-        curves lying in a plane. For each sample a centre point is estimated from three
-        neighbourhoods (initial disk, coarse disk grown with its minimum-width strip,
-        refined rectangle tilted within Max Tilt Angle of the strip normal); centre
+        curves lying in a plane. A centre point is estimated from three neighbourhoods
+        (initial disk, coarse disk grown with its minimum-width strip, refined rectangle
+        tilted within Max Tilt Angle of the strip normal): the first two for every
+        sample, the refined one where the pruning needs it (for every sample with
+        Estimate All Centers on); centre
         points are pruned by decreasing width with the width^(1/3) rule, and NN-crust
         joins the survivors into polylines. Lengths are in units of the minimum local
         feature size (Feature Size; 0 estimates it). The result does not depend on the

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Curve reconstruction from noisy samples, thesis (seed 000) chapter 3:
-//   Point Estimation  a centre point s* for every sample s (CenterPoints/);
+//   Point Estimation  a centre point s* for every sample s (CenterPoints/; by default
+//                     refined(s) only where the pruning needs it, EstimateAllCenters);
 //   Pruning           by decreasing width(refined(s)), deleting centres within
 //                     width(refined(s))^(1/3) of each selected one;
 //   Output            NN-crust on the selected centres.
@@ -23,7 +24,7 @@ struct CurveReconstructionParameters
   /// Pruning radius = FeatureSize * (width / FeatureSize)^PruningExponent (thesis: 1/3).
   double PruningExponent = 1.0 / 3.0;
   /// true: the centre point of every sample (the thesis; needed for DensifiedCurves and
-  /// for a centre per sample). false (default: 10^6 samples in ~4 s instead of ~11, the
+  /// for a centre per sample). false (default: 10^6 samples in 3-4 s instead of 8-11, the
   /// same curves; as vtkCoconeNoisySurface): only the centres that decide the pruning — a sample
   /// is refined when it is selected, or when a bound on its centre (within half the coarse
   /// strip's width of the sample, along an axis within MaxTilt of the strip normal) cannot
