@@ -161,6 +161,7 @@ int vtkCoconeNoisySurface::RequestData(
   AddFieldValue(surfaceOutput, "Closed", result.Topology.IsClosedManifold() ? 1.0 : 0.0);
   AddFieldValue(surfaceOutput, "Components", static_cast<double>(result.Topology.Components));
   AddFieldValue(surfaceOutput, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
+  AddFieldValue(surfaceOutput, "SelfIntersections", static_cast<double>(result.SelfIntersections));
 
   // Port 1: the centre points.
   const vtkIdType c = static_cast<vtkIdType>(result.Centers.size());

@@ -30,7 +30,8 @@
  * SourceSampleId (the sample of the vertex's
  * centre, -1 for a subdivision vertex); field data FeatureSize,
  * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, RemovedUnsupported,
- * RemovedNonManifold, HolesFilled, Closed, Components, EulerCharacteristic.
+ * RemovedNonManifold, HolesFilled, Closed, Components, EulerCharacteristic,
+ * SelfIntersections (crossing pairs of triangles, up to 1000; a warning when any).
  * Output port 1: every estimated centre point (one vertex each) with arrays
  * EstimatedNormal, InitialRadius (r_p), CoarseRadius, CoarseWidth, TubeRadius,
  * CylinderHeight, RefinedCount, CoarseConverged, Selected (1 selected, 0 pruned,

@@ -17,8 +17,9 @@
 // true surface over its diagonal, mean normal error (unsigned, degrees, area-weighted
 // vertex normals against the true normal at the closest point; "own": of the method's
 // own point normals where it makes them, Faithful's Normals array), vertices, closed
-// 2-manifold, components, Euler characteristic. A child is stopped after --timeout
-// seconds (default 600).
+// 2-manifold, components, Euler characteristic, crossing pairs of triangles (self-
+// intersections, exact predicates, counted up to 1000). A child is stopped after
+// --timeout seconds (default 600) of its method; the measurements come after.
 //
 //   BenchmarkCocone [--sizes 10000,100000,1000000] [--timeout S] [--only faithful]
 
@@ -78,8 +79,12 @@ struct Report
   bool Closed = false;
   std::uint64_t Components = 0;
   long Euler = 0;
+  std::uint64_t SelfIntersections = 0; ///< crossing pairs of triangles, counted up to SelfIntersectionLimit
   char Error[128] = "";
 };
+
+/// Counting stops here: enough to tell a few from many.
+constexpr std::size_t SelfIntersectionLimit = 1000;
 
 /// The true surface: its distance and normal functions, a dense sample of it, and a
 /// sampler of the thesis's model on it.
@@ -140,6 +145,9 @@ void Measure(const Output& result, const Truth& truth, Report& report)
     report.Hausdorff = report.Mean = INFINITY;
     return;
   }
+  // Issue 3 asks for no self-intersection: pairs of triangles that meet other than at
+  // shared vertices or edges (exact predicates).
+  report.SelfIntersections = faithful::CountSelfIntersections(output, SelfIntersectionLimit);
   const faithful::test::DistanceSummary d = faithful::test::MeshToSurface(output, truth.Distance, truth.Dense);
   report.Hausdorff = d.Hausdorff / truth.Diagonal;
   report.Mean = d.Mean / truth.Diagonal;
@@ -307,9 +315,12 @@ void PrintRow(const char* method, const Report& r)
   {
     std::snprintf(own, sizeof own, "%.2f", r.OwnNormalError);
   }
-  std::printf("  %-12s %8.2f %8.0f %10.5f %10.6f %8.2f %6s %9llu %6s %5llu %5ld\n", method, r.Seconds, r.PeakMB,
+  char crossings[16];
+  std::snprintf(crossings, sizeof crossings, "%s%llu", r.SelfIntersections >= SelfIntersectionLimit ? ">=" : "",
+    static_cast<unsigned long long>(r.SelfIntersections));
+  std::printf("  %-12s %8.2f %8.0f %10.5f %10.6f %8.2f %6s %9llu %6s %5llu %5ld %8s\n", method, r.Seconds, r.PeakMB,
     r.Hausdorff, r.Mean, r.NormalError, own, static_cast<unsigned long long>(r.Vertices), r.Closed ? "yes" : "no",
-    static_cast<unsigned long long>(r.Components), r.Euler);
+    static_cast<unsigned long long>(r.Components), r.Euler, crossings);
   std::fflush(stdout);
 }
 } // namespace
@@ -369,8 +380,8 @@ int main(int argc, char** argv)
       const PointList<3> samples = truth.Sample(n, relative * truth.Diagonal);
       std::printf("\n%s (true chi %ld), n = %zu, uniform noise delta = %.2f%% of the diagonal\n", truth.Name.c_str(),
         truth.Euler, n, 100.0 * relative);
-      std::printf("  %-12s %8s %8s %10s %10s %8s %6s %9s %6s %5s %5s\n", "method", "seconds", "peak MB", "Haus/diag",
-        "mean/diag", "normal", "own", "vertices", "closed", "comps", "chi");
+      std::printf("  %-12s %8s %8s %10s %10s %8s %6s %9s %6s %5s %5s %8s\n", "method", "seconds", "peak MB", "Haus/diag",
+        "mean/diag", "normal", "own", "vertices", "closed", "comps", "chi", "crossing");
       for (const Method& method : methods)
       {
         if (!only.empty() && only != method.Name)

@@ -587,6 +587,11 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   EXPECT_GT(result.Cocone.HolesFilled, 0u);
   // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the fit's).
   EXPECT_LT(4 * CountSelfIntersections(result.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
+  // The crossings left are reported, with a warning.
+  EXPECT_EQ(result.SelfIntersections, CountSelfIntersections(result.Surface, 1000));
+  EXPECT_EQ(result.SelfIntersections > 0,
+    std::any_of(result.Warnings.begin(), result.Warnings.end(),
+      [](const std::string& w) { return w.find("crosses itself") != std::string::npos; }));
   double volume = 0.0; // positive when oriented outward
   for (const Triangle& t : result.Surface.Triangles)
   {

@@ -40,6 +40,7 @@ void CheckSurface(vtkPolyData* surface, long euler, const std::string& name)
   Check(topology.Components == 1, name + ": one component");
   Check(faithful::CountSelfIntersections(mesh) == 0, name + ": no self-intersection");
   Check(faithful_test::FieldValue(surface, "Closed") == 1.0, name + ": field Closed");
+  Check(faithful_test::FieldValue(surface, "SelfIntersections") == 0.0, name + ": field SelfIntersections");
   vtkDataArray* normals = surface->GetPointData()->GetNormals();
   Check(normals && normals->GetNumberOfTuples() == surface->GetNumberOfPoints(), name + ": point normals");
   if (!normals)

@@ -498,7 +498,8 @@
         <Documentation>
           The triangle mesh, oriented outwards, with point data Normals and
           SourceSampleId; field data FeatureSize, FeatureSizeEstimated, CoconeAngleUsed,
-          NotConverged, Outliers, Closed, Components, EulerCharacteristic.
+          NotConverged, Outliers, Closed, Components, EulerCharacteristic,
+          SelfIntersections (crossing pairs of triangles, a warning when any).
         </Documentation>
       </OutputPort>
       <OutputPort index="1" name="Center Points">

@@ -681,6 +681,19 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   {
     result.Warnings.push_back(OpenSurfaceWarning(result));
   }
+  // Nothing in the thesis's construction excludes a crossing where a part is thinner than
+  // the neighbourhoods (the bunny's ears at 10^4 samples): it is measured, not assumed.
+  result.SelfIntersections = result.Surface.Triangles.empty()
+    ? 0
+    : CountSelfIntersections(result.Surface, SurfaceReconstructionResult::SelfIntersectionLimit);
+  if (result.SelfIntersections > 0)
+  {
+    result.Warnings.push_back("the output crosses itself: " +
+      std::string(result.SelfIntersections >= SurfaceReconstructionResult::SelfIntersectionLimit ? "at least " : "") +
+      std::to_string(result.SelfIntersections) +
+      " pairs of triangles meet other than at shared vertices and edges (a part of the surface thinner than about "
+      "two sample spacings?)");
+  }
   if (outerProgress && !outerProgress(1.0))
   {
     throw Aborted{};

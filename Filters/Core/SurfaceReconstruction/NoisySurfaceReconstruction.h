@@ -102,6 +102,10 @@ struct SurfaceReconstructionResult
   double PruningRadiusMin = 0.0; ///< smallest and largest pruning radius used (input units)
   double PruningRadiusMax = 0.0;
   std::size_t NotConverged = 0;
+  /// Pairs of output triangles that cross (meet other than at shared vertices and edges;
+  /// exact predicates), counted up to SelfIntersectionLimit; a warning says so when > 0.
+  std::size_t SelfIntersections = 0;
+  static constexpr std::size_t SelfIntersectionLimit = 1000;
   std::vector<std::string> Warnings;
 };
 
