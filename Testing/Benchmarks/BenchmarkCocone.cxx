@@ -83,8 +83,8 @@ struct Report
   char Error[128] = "";
 };
 
-/// Counting stops here: enough to tell a few from many.
-constexpr std::size_t SelfIntersectionLimit = 1000;
+/// Every method's crossings are counted as the filter counts its own.
+constexpr std::size_t SelfIntersectionLimit = faithful::SurfaceReconstructionResult::SelfIntersectionLimit;
 
 /// The true surface: its distance and normal functions, a dense sample of it, and a
 /// sampler of the thesis's model on it.

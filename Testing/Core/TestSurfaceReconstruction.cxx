@@ -585,10 +585,12 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   EXPECT_TRUE(result.Topology.Orientable);
   EXPECT_LT(result.Topology.BoundaryEdges, plain.Topology.BoundaryEdges);
   EXPECT_GT(result.Cocone.HolesFilled, 0u);
-  // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the fit's).
+  // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the
+  // extraction's at the ears: 59 before the fit of step 7, 7 after it).
   EXPECT_LT(4 * CountSelfIntersections(result.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
   // The crossings left are reported, with a warning.
-  EXPECT_EQ(result.SelfIntersections, CountSelfIntersections(result.Surface, 1000));
+  EXPECT_EQ(result.SelfIntersections,
+    CountSelfIntersections(result.Surface, SurfaceReconstructionResult::SelfIntersectionLimit));
   EXPECT_EQ(result.SelfIntersections > 0,
     std::any_of(result.Warnings.begin(), result.Warnings.end(),
       [](const std::string& w) { return w.find("crosses itself") != std::string::npos; }));
