@@ -8,9 +8,12 @@
 //   Poisson      jet_estimate_normals + mst_orient_normals (k = 18), then
 //                poisson_surface_reconstruction_delaunay at the average spacing (k = 6).
 // Inputs (the thesis's model): uniform area samples of the Stanford bunny (Testing/Data,
-// the ground truth is the mesh itself; delta = 0.1% and 0.25% of the diagonal) and of a
-// genus-2 torus chain (analytic; delta = 0.5%), each moved along the normal uniformly
-// within +-delta; n = 1e4, 1e5, 1e6.
+// the ground truth is the mesh itself; delta = 0.05%, 0.1% and 0.25% of the diagonal) and
+// of a genus-2 torus chain (analytic; delta = 0.5%), each moved along the normal uniformly
+// within +-delta; n = 1e4, 1e5, 1e6. For the bunny a "reach" line bounds where the
+// thesis's model holds: the thinnest part of the truth (its ears) bounds the feature size
+// from above, so the sample spacing and the noise over it are lower bounds of the
+// thesis's epsilon and delta there (MeasureReach).
 //
 // Each method runs in its own forked child (peak resident memory is its own; it also
 // measures its output): seconds, peak MB, two-sided Hausdorff and mean distance to the
@@ -21,9 +24,10 @@
 // intersections, exact predicates, counted up to 1000). A child is stopped after
 // --timeout seconds (default 600) of its method; the measurements come after.
 //
-//   BenchmarkCocone [--sizes 10000,100000,1000000] [--timeout S] [--only faithful]
+//   BenchmarkCocone [--sizes 10000,100000,1000000] [--timeout S] [--only faithful] [--noise 0.001]
 
 #include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
+#include "Common/Parallel.h"
 
 #include "BenchmarkMeshes.h"
 #include "ForkedRun.h"
@@ -44,6 +48,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/version.h>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <memory>
@@ -97,7 +102,84 @@ struct Truth
   PointList<3> Dense;
   double Diagonal = 0.0;
   long Euler = 0;
+  /// Of a mesh truth (0 otherwise): its area, and the thinnest part's thickness (Reach).
+  double Area = 0.0;
+  double Thinnest = 0.0;
+  Vec3 ThinnestAt = Vec3::Zero();
 };
+
+/// Distance along the ray o + t d (|d| = 1) to its first crossing of the mesh beyond
+/// tMin (infinity if none): Moller-Trumbore on every triangle.
+double RayToMesh(const TriangleMesh& mesh, const Vec3& o, const Vec3& d, double tMin)
+{
+  double nearest = INFINITY;
+  for (const faithful::Triangle& t : mesh.Triangles)
+  {
+    const Vec3& a = mesh.Points[t[0]];
+    const Vec3 e1 = mesh.Points[t[1]] - a, e2 = mesh.Points[t[2]] - a;
+    const Vec3 p = d.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-300)
+    {
+      continue;
+    }
+    const Vec3 s = o - a;
+    const double u = s.dot(p) / det;
+    const Vec3 q = s.cross(e1);
+    const double v = d.dot(q) / det;
+    const double distance = e2.dot(q) / det;
+    if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && distance > tMin && distance < nearest)
+    {
+      nearest = distance;
+    }
+  }
+  return nearest;
+}
+
+/// Where the thesis's model reaches on a mesh truth. The local feature size at x is at
+/// most half the distance g along the normal from x to the surface's next crossing, on
+/// either side (the medial ball tangent at x on that side cannot contain the crossing):
+/// g is the part's thickness, or the gap to another part. Over 10000 area samples of the
+/// truth, the smallest g bounds the minimum feature size from above; measured against it,
+/// the sample spacing and the noise are lower bounds of the thesis's epsilon and delta.
+void MeasureReach(const TriangleMesh& mesh, Truth& truth)
+{
+  const PointList<3> faceNormals = faithful::TriangleNormals(mesh);
+  std::vector<double> cumulative;
+  for (const faithful::Triangle& t : mesh.Triangles)
+  {
+    truth.Area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
+    cumulative.push_back(truth.Area);
+  }
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::size_t count = 10000;
+  std::vector<double> gaps(count);
+  PointList<3> where(count);
+  std::vector<std::array<double, 3>> draws(count); // drawn in order: the same points on any thread count
+  for (auto& d : draws)
+  {
+    d = { unit(random), unit(random), unit(random) };
+  }
+  faithful::ParallelFor(count, [&](std::size_t i) {
+    const std::size_t f = std::min<std::size_t>(
+      std::lower_bound(cumulative.begin(), cumulative.end(), draws[i][0] * truth.Area) - cumulative.begin(),
+      mesh.Triangles.size() - 1);
+    const faithful::Triangle& t = mesh.Triangles[f];
+    double a = draws[i][1], b = draws[i][2];
+    if (a + b > 1.0)
+    {
+      a = 1.0 - a, b = 1.0 - b;
+    }
+    const Vec3& p0 = mesh.Points[t[0]];
+    where[i] = p0 + a * (mesh.Points[t[1]] - p0) + b * (mesh.Points[t[2]] - p0);
+    const double tMin = 1e-7 * truth.Diagonal;
+    gaps[i] = std::min(RayToMesh(mesh, where[i], faceNormals[f], tMin), RayToMesh(mesh, where[i], -faceNormals[f], tMin));
+  }, nullptr, 0.0, 1.0);
+  const std::size_t thinnest = std::min_element(gaps.begin(), gaps.end()) - gaps.begin();
+  truth.Thinnest = gaps[thinnest];
+  truth.ThinnestAt = where[thinnest];
+}
 
 /// Distances and normal error of an output mesh against the truth, and its topology.
 /// A method's output: the mesh and, when the method makes them, its point normals.
@@ -281,6 +363,7 @@ Truth BunnyTruth(std::string& why)
   truth.Sample = [mesh](std::size_t n, double delta) { return faithful::test::SampleMesh(*mesh, n, delta, 11); };
   truth.Dense = faithful::test::SampleMesh(*mesh, 100000, 0.0, 77);
   truth.Euler = 2;
+  MeasureReach(*mesh, truth);
   return truth;
 }
 
@@ -318,7 +401,7 @@ void PrintRow(const char* method, const Report& r)
   char crossings[16];
   std::snprintf(crossings, sizeof crossings, "%s%llu", r.SelfIntersections >= SelfIntersectionLimit ? ">=" : "",
     static_cast<unsigned long long>(r.SelfIntersections));
-  std::printf("  %-12s %8.2f %8.0f %10.5f %10.6f %8.2f %6s %9llu %6s %5llu %5ld %8s\n", method, r.Seconds, r.PeakMB,
+  std::printf("  %-12s %8.2f %8.0f %10.5f %10.7f %8.2f %6s %9llu %6s %5llu %5ld %8s\n", method, r.Seconds, r.PeakMB,
     r.Hausdorff, r.Mean, r.NormalError, own, static_cast<unsigned long long>(r.Vertices), r.Closed ? "yes" : "no",
     static_cast<unsigned long long>(r.Components), r.Euler, crossings);
   std::fflush(stdout);
@@ -330,6 +413,7 @@ int main(int argc, char** argv)
   std::vector<std::size_t> sizes{ 10000, 100000, 1000000 };
   unsigned timeout = 600;
   std::string only;
+  double onlyNoise = 0.0; // > 0: only the cases of this noise (over the diagonal)
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
@@ -348,6 +432,10 @@ int main(int argc, char** argv)
     else if (!std::strcmp(argv[i], "--only") && i + 1 < argc)
     {
       only = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--noise") && i + 1 < argc)
+    {
+      onlyNoise = std::atof(argv[++i]);
     }
   }
   std::printf("BenchmarkCocone: CGAL %s, %u hardware threads, timeout %u s per method\n", CGAL_VERSION_STR,
@@ -368,18 +456,33 @@ int main(int argc, char** argv)
   };
   const Method methods[] = { { "faithful", Faithful }, { "jet+AF", JetAdvancingFront },
     { "scale-space", ScaleSpace }, { "Poisson", Poisson } };
-  // (shape, noise over the diagonal): the bunny within the reach of n = 1e5 and beyond
-  // it, the genus-2 chain at the largest noise of the tests.
-  const std::pair<const Truth*, double> cases[] = { { &truths[0], 0.001 }, { &truths[0], 0.0025 },
-    { &truths[1], 0.005 } };
+  // (shape, noise over the diagonal): the bunny at 0.05% (within the thesis's noise bound
+  // delta <= lfs / 10 at its ears, the "reach" line), 0.1% and 0.25% (beyond it), the
+  // genus-2 chain at the largest noise of the tests.
+  const std::pair<const Truth*, double> cases[] = { { &truths[0], 0.0005 }, { &truths[0], 0.001 },
+    { &truths[0], 0.0025 }, { &truths[1], 0.005 } };
   for (const auto& [truthPointer, relative] : cases)
   {
+    if (onlyNoise > 0.0 && std::abs(relative - onlyNoise) > 1e-9)
+    {
+      continue;
+    }
     const Truth& truth = *truthPointer;
     for (const std::size_t n : sizes)
     {
       const PointList<3> samples = truth.Sample(n, relative * truth.Diagonal);
       std::printf("\n%s (true chi %ld), n = %zu, uniform noise delta = %.2f%% of the diagonal\n", truth.Name.c_str(),
         truth.Euler, n, 100.0 * relative);
+      if (truth.Thinnest > 0.0)
+      {
+        // The thesis's lemmas assume delta <= 1/10 in feature-size units; Cocone needs a
+        // spacing well below the feature size (its proofs: 0.1 or less).
+        const double feature = 0.5 * truth.Thinnest;
+        std::printf("  reach: thinnest part %.4f (%.2f%% of the diagonal) at (%.3f, %.3f, %.3f), so min lfs <= %.4f;"
+                    " spacing sqrt(area / n) >= %.2f lfs, delta >= %.2f lfs there\n",
+          truth.Thinnest, 100.0 * truth.Thinnest / truth.Diagonal, truth.ThinnestAt.x(), truth.ThinnestAt.y(),
+          truth.ThinnestAt.z(), feature, std::sqrt(truth.Area / n) / feature, relative * truth.Diagonal / feature);
+      }
       std::printf("  %-12s %8s %8s %10s %10s %8s %6s %9s %6s %5s %5s %8s\n", "method", "seconds", "peak MB", "Haus/diag",
         "mean/diag", "normal", "own", "vertices", "closed", "comps", "chi", "crossing");
       for (const Method& method : methods)

@@ -519,6 +519,25 @@ TEST(SurfaceReconstruction, BadInputIsReported)
   }
 }
 
+namespace
+{
+/// The thickness, in sample spacings, that the open-surface warning names near the holes;
+/// -1 when it names none.
+double ThicknessInWarning(const SurfaceReconstructionResult& result)
+{
+  const std::string marker = "near the holes the surface is about ";
+  for (const std::string& w : result.Warnings)
+  {
+    const std::size_t at = w.find(marker);
+    if (at != std::string::npos)
+    {
+      return std::stod(w.substr(at + marker.size()));
+    }
+  }
+  return -1.0;
+}
+} // namespace
+
 TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
 {
   // A hemisphere of the unit sphere: its estimated unit is about the radius, and the walk
@@ -560,11 +579,13 @@ TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
   EXPECT_TRUE(std::any_of(result.Warnings.begin(), result.Warnings.end(),
     [&](const std::string& w) { return w.find(counted) != std::string::npos; }))
     << result.Warnings.back();
+  // No other sheet faces the rim: the warning names no thin part.
+  EXPECT_LT(ThicknessInWarning(result), 0.0) << result.Warnings.back();
 }
 
 TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
 {
-  // 1e4 samples of the Stanford bunny (0.1% noise): the ears are 1.7 to 3.4 sample
+  // 1e4 samples of the Stanford bunny (0.1% noise): the ears are 1.3 to 3 sample
   // spacings thick, and the walk leaves non-manifold edges and holes there. The repair
   // keeps the flattest pair at each bad edge and closes the holes whose patch has samples
   // under it and crosses nothing (the ears' least-area patches cross the ears' sheets:
@@ -588,6 +609,11 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the
   // extraction's at the ears: 59 before the fit of step 7, 7 after it).
   EXPECT_LT(4 * CountSelfIntersections(result.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
+  // The warning measures the ears at the holes: 1.6 sample spacings thick (the truth's
+  // thinnest part, 0.0195, is 1.3 spacings; README "The reach of the model").
+  const double spacings = ThicknessInWarning(result);
+  EXPECT_GT(spacings, 1.0);
+  EXPECT_LT(spacings, 2.5);
   // The crossings left are reported, with a warning.
   EXPECT_EQ(result.SelfIntersections,
     CountSelfIntersections(result.Surface, SurfaceReconstructionResult::SelfIntersectionLimit));
@@ -628,7 +654,30 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
       << scale;
     EXPECT_NEAR(static_cast<double>(scaled.Surface.Triangles.size()), static_cast<double>(result.Surface.Triangles.size()),
       0.01 * result.Surface.Triangles.size()) << scale;
+    EXPECT_NEAR(ThicknessInWarning(scaled), spacings, 0.3) << scale;
   }
+}
+
+TEST(SurfaceReconstruction, ClosedExtractionSplitsChordsUpToTwoUnits)
+{
+  // The bunny at 1e5 samples and 0.05% noise (the benchmark's input): closed at half the
+  // estimated unit, with a chord of 1 to 1.5 units across an ear's rim. Split there (a
+  // closed extraction splits edges up to two units), the surface follows the rim:
+  // Hausdorff/diag 0.0013 measured; 0.0026 when edges over one unit are left, as on an
+  // extraction with holes.
+  TriangleMesh bunny;
+  std::string why;
+  ASSERT_TRUE(faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", bunny, why)) << why;
+  const double diagonal = SampleDiagonal(bunny.Points);
+  const PointList<3> samples = test::SampleMesh(bunny, 100000, 0.0005 * diagonal, 11);
+  const SurfaceReconstructionResult result = ReconstructSurface(samples, SurfaceReconstructionParameters{});
+  ASSERT_TRUE(result.Topology.IsClosedManifold());
+  EXPECT_EQ(result.Topology.EulerCharacteristic, 2);
+  const test::MeshDistance truth(bunny);
+  const test::DistanceSummary d = test::MeshToSurface(
+    result.Surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, 100000, 0.0, 77));
+  EXPECT_LT(d.Hausdorff / diagonal, 0.0018);
+  EXPECT_LT(d.Mean / diagonal, 0.00012);
 }
 
 TEST(SurfaceReconstruction, DuplicatesAndHugeMagnitudesAreHandled)

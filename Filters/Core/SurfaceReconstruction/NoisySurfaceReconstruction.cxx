@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -314,16 +315,105 @@ SampleFitParameters FitParameters(const SurfaceReconstructionParameters& paramet
   return fit;
 }
 
-/// The warning of an output that is not a closed, consistently oriented 2-manifold.
-std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result)
+/// Where the output has holes in a thin part, how thick that part is, in sample spacings
+/// (sqrt(output area / samples)); 0 when it cannot be measured (no boundary, or the rim
+/// of an open sample: no other sheet faces it). At each boundary vertex p with normal n,
+/// the thickness is the distance along n to the nearest selected centre c that lies within
+/// one spacing of the line p + t n, beyond half a spacing and the band of c's cylinder
+/// (not p's own sheet), with its normal within 30 degrees of n's line; the median over
+/// the boundary vertices, when at least a tenth (and 5) of them have one.
+double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t sampleCount)
 {
+  const TriangleMesh& surface = result.Surface;
+  double area = 0.0;
+  for (const Triangle& t : surface.Triangles)
+  {
+    area += 0.5 * (surface.Points[t[1]] - surface.Points[t[0]]).cross(surface.Points[t[2]] - surface.Points[t[0]]).norm();
+  }
+  const double spacing = std::sqrt(area / std::max<std::size_t>(1, sampleCount));
+  std::vector<char> boundary(surface.Points.size(), 0);
+  const EdgeIndex edges(surface.Triangles);
+  std::size_t boundaryVertices = 0;
+  edges.ForEachEdge([&](EdgeIndex::EdgeKey key, auto begin, auto end) {
+    if (end - begin == 1)
+    {
+      const auto [a, b] = EdgeIndex::Ends(key);
+      boundaryVertices += !boundary[a] + !boundary[b];
+      boundary[a] = boundary[b] = 1;
+    }
+  });
+  if (boundaryVertices == 0 || !(spacing > 0.0) || result.SurfaceNormals.size() != surface.Points.size())
+  {
+    return 0.0;
+  }
+  PointList<3> selected;
+  std::vector<std::uint32_t> centre;
+  for (std::uint32_t i = 0; i < result.Centers.size(); ++i)
+  {
+    if (result.Selected[i] == 1)
+    {
+      selected.push_back(result.Centers[i].Center);
+      centre.push_back(i);
+    }
+  }
+  const KdTree<3> tree(selected);
+  std::vector<double> thickness;
+  std::vector<std::uint32_t> ids;
+  for (std::size_t v = 0; v < boundary.size(); ++v)
+  {
+    if (!boundary[v] || !(result.SurfaceNormals[v].squaredNorm() > 0.0))
+    {
+      continue;
+    }
+    const Vec3& p = surface.Points[v];
+    const Vec3 n = result.SurfaceNormals[v].normalized();
+    tree.WithinRadius(p, 4.0 * spacing, ids);
+    double nearest = INFINITY;
+    for (const std::uint32_t i : ids)
+    {
+      const CenterPoint<3>& c = result.Centers[centre[i]];
+      const Vec3 d = c.Center - p;
+      const double along = std::abs(d.dot(n));
+      if ((d - d.dot(n) * n).norm() < spacing && along > std::max(0.5 * spacing, 2.0 * c.Height) &&
+        std::abs(c.Normal.dot(n)) > 0.866)
+      {
+        nearest = std::min(nearest, along);
+      }
+    }
+    if (std::isfinite(nearest))
+    {
+      thickness.push_back(nearest);
+    }
+  }
+  if (thickness.size() < std::max<std::size_t>(5, boundaryVertices / 10))
+  {
+    return 0.0;
+  }
+  std::nth_element(thickness.begin(), thickness.begin() + thickness.size() / 2, thickness.end());
+  return thickness[thickness.size() / 2] / spacing;
+}
+
+/// The warning of an output that is not a closed, consistently oriented 2-manifold.
+std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result, std::size_t sampleCount)
+{
+  std::string thin;
+  if (const double spacings = ThicknessNearHoles(result, sampleCount); spacings > 0.0)
+  {
+    // The bunny's ears (README, "The reach of the model"), about 0.02 thick, closed at
+    // 1e5 samples (4.0-4.3 spacings), not at 5e4 (3.1) or below.
+    char text[200];
+    std::snprintf(text, sizeof text,
+      "; near the holes the surface is about %.1f sample spacings (sqrt(area / samples)) thick, and thin parts "
+      "were measured to close from about 4: more samples are needed there", spacings);
+    thin = text;
+  }
   return "the output is not a closed 2-manifold (" + std::to_string(result.Topology.BoundaryEdges) +
     " boundary edges, " + std::to_string(result.Topology.NonManifoldEdges) + " non-manifold edges, " +
     std::to_string(result.Topology.NonManifoldVertices) + " non-manifold vertices, " +
     std::to_string(result.Cocone.OrientationConflicts) + " orientation conflicts; " +
     std::to_string(result.NotConverged) + " of " + std::to_string(result.Centers.size()) +
     " coarse neighbourhoods did not meet the Rho rule): the sample may be too sparse or "
-    "too noisy for the feature size";
+    "too noisy for the feature size" + thin;
 }
 
 /// Whether samples lie under the patch. Each triangle is gridded at half the local
@@ -652,8 +742,13 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
       vertices.push_back(FitVertexOfCenter(result.Centers[i].Width, result.Centers[i].Height, i));
     }
     PointList<3> fittedNormals;
-    FitSurfaceToSamples(samples, *fitTree, result.Surface, vertices, fittedNormals,
-      FitParameters(parameters, result.FeatureSize), outerProgress, reconstructionEnd, 1.0);
+    SampleFitParameters fitParameters = FitParameters(parameters, result.FeatureSize);
+    if (IsClosed(result))
+    {
+      fitParameters.LongestSplitEdge = std::max(fitParameters.LongestSplitEdge, 2.0);
+    }
+    FitSurfaceToSamples(samples, *fitTree, result.Surface, vertices, fittedNormals, fitParameters, outerProgress,
+      reconstructionEnd, 1.0);
     result.SurfaceCenter.resize(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)
     {
@@ -679,7 +774,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   // boundary edges too) change it.
   if (!result.Surface.Triangles.empty() && !IsClosed(result))
   {
-    result.Warnings.push_back(OpenSurfaceWarning(result));
+    result.Warnings.push_back(OpenSurfaceWarning(result, samples.size()));
   }
   // Nothing in the thesis's construction excludes a crossing where a part is thinner than
   // the neighbourhoods (the bunny's ears at 10^4 samples): it is measured, not assumed.

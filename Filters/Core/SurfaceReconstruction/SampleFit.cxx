@@ -326,7 +326,7 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
         fitted[e] = c;
         const double length = (surface.Points[a] - surface.Points[b]).norm();
         const double unit = parameters.FeatureSize;
-        if (n.squaredNorm() > 0.0 && (!(unit > 0.0) || length <= unit))
+        if (n.squaredNorm() > 0.0 && (!(unit > 0.0) || length <= parameters.LongestSplitEdge * unit))
         {
           // The band plus twice the sag of the chord on a surface of curvature 1 / unit
           // (without a unit: of a chord bent by 60 degrees).
