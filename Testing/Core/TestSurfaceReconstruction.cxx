@@ -536,6 +536,23 @@ double ThicknessInWarning(const SurfaceReconstructionResult& result)
   }
   return -1.0;
 }
+
+/// The Stanford bunny of Testing/Data (the ground truth of the bunny tests).
+TriangleMesh ReadBunny()
+{
+  TriangleMesh bunny;
+  std::string why;
+  EXPECT_TRUE(faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", bunny, why)) << why;
+  return bunny;
+}
+
+/// Two-sided distances from `surface` to the bunny, against `dense` exact samples of it.
+test::DistanceSummary DistanceToBunny(const TriangleMesh& bunny, const TriangleMesh& surface, std::size_t dense)
+{
+  const test::MeshDistance truth(bunny);
+  return test::MeshToSurface(
+    surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, dense, 0.0, 77));
+}
 } // namespace
 
 TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
@@ -590,9 +607,8 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   // keeps the flattest pair at each bad edge and closes the holes whose patch has samples
   // under it and crosses nothing (the ears' least-area patches cross the ears' sheets:
   // they stay open).
-  TriangleMesh bunny;
-  std::string why;
-  ASSERT_TRUE(faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", bunny, why)) << why;
+  const TriangleMesh bunny = ReadBunny();
+  ASSERT_FALSE(bunny.Triangles.empty());
   const double diagonal = SampleDiagonal(bunny.Points);
   const PointList<3> samples = test::SampleMesh(bunny, 10000, 0.001 * diagonal, 11);
   SurfaceReconstructionParameters parameters;
@@ -628,9 +644,7 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   }
   EXPECT_GT(volume, 0.0);
   // Measured: Hausdorff 0.0197, mean 0.00061 of the diagonal (dense truth of 1e5 points).
-  const test::MeshDistance truth(bunny);
-  const test::DistanceSummary d = test::MeshToSurface(
-    result.Surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, 20000, 0.0, 77));
+  const test::DistanceSummary d = DistanceToBunny(bunny, result.Surface, 20000);
   EXPECT_LT(d.Hausdorff / diagonal, 0.022);
   EXPECT_LT(d.Mean / diagonal, 0.0008);
   // The repair's lengths are the sample spacing and the unit: scaled and moved, the same
@@ -665,17 +679,14 @@ TEST(SurfaceReconstruction, ClosedExtractionSplitsChordsUpToTwoUnits)
   // closed extraction splits edges up to two units), the surface follows the rim:
   // Hausdorff/diag 0.0013 measured; 0.0026 when edges over one unit are left, as on an
   // extraction with holes.
-  TriangleMesh bunny;
-  std::string why;
-  ASSERT_TRUE(faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", bunny, why)) << why;
+  const TriangleMesh bunny = ReadBunny();
+  ASSERT_FALSE(bunny.Triangles.empty());
   const double diagonal = SampleDiagonal(bunny.Points);
   const PointList<3> samples = test::SampleMesh(bunny, 100000, 0.0005 * diagonal, 11);
   const SurfaceReconstructionResult result = ReconstructSurface(samples, SurfaceReconstructionParameters{});
   ASSERT_TRUE(result.Topology.IsClosedManifold());
   EXPECT_EQ(result.Topology.EulerCharacteristic, 2);
-  const test::MeshDistance truth(bunny);
-  const test::DistanceSummary d = test::MeshToSurface(
-    result.Surface, [&](const Vec3& p) { return truth(p); }, test::SampleMesh(bunny, 100000, 0.0, 77));
+  const test::DistanceSummary d = DistanceToBunny(bunny, result.Surface, 100000);
   EXPECT_LT(d.Hausdorff / diagonal, 0.0018);
   EXPECT_LT(d.Mean / diagonal, 0.00012);
 }
