@@ -11,9 +11,10 @@
 // the ground truth is the mesh itself; delta = 0.05%, 0.1% and 0.25% of the diagonal) and
 // of a genus-2 torus chain (analytic; delta = 0.5%), each moved along the normal uniformly
 // within +-delta; n = 1e4, 1e5, 1e6. For the bunny a "reach" line bounds where the
-// thesis's model holds: the thinnest part of the truth (its ears) bounds the feature size
-// from above, so the sample spacing and the noise over it are lower bounds of the
-// thesis's epsilon and delta there (MeasureReach).
+// thesis's model can hold: the thinnest part of the truth (its ears) bounds the feature
+// size from above, so the sample spacing sqrt(area / n) and the noise over it are bounded
+// below there (MeasureReach; the covering radius of n points, the thesis's epsilon, is at
+// least about 0.62 spacings).
 //
 // Each method runs in its own forked child (peak resident memory is its own; it also
 // measures its output): seconds, peak MB, two-sided Hausdorff and mean distance to the
@@ -102,7 +103,10 @@ struct Truth
   PointList<3> Dense;
   double Diagonal = 0.0;
   long Euler = 0;
-  /// Of a mesh truth (0 otherwise): its area, and the thinnest part's thickness (Reach).
+  /// Of a mesh truth (0 otherwise): its area, and the thinnest part's thickness
+  /// (MeasureReach, on the first case of the truth that runs).
+  std::shared_ptr<const TriangleMesh> Mesh;
+  bool ReachMeasured = false;
   double Area = 0.0;
   double Thinnest = 0.0;
   Vec3 ThinnestAt = Vec3::Zero();
@@ -176,9 +180,14 @@ void MeasureReach(const TriangleMesh& mesh, Truth& truth)
     const double tMin = 1e-7 * truth.Diagonal;
     gaps[i] = std::min(RayToMesh(mesh, where[i], faceNormals[f], tMin), RayToMesh(mesh, where[i], -faceNormals[f], tMin));
   }, nullptr, 0.0, 1.0);
+  // Every g is the distance to a true crossing, so the smallest is a valid bound (a
+  // point whose rays all miss, infinite, bounds nothing).
   const std::size_t thinnest = std::min_element(gaps.begin(), gaps.end()) - gaps.begin();
-  truth.Thinnest = gaps[thinnest];
-  truth.ThinnestAt = where[thinnest];
+  if (std::isfinite(gaps[thinnest]))
+  {
+    truth.Thinnest = gaps[thinnest];
+    truth.ThinnestAt = where[thinnest];
+  }
 }
 
 /// Distances and normal error of an output mesh against the truth, and its topology.
@@ -363,7 +372,7 @@ Truth BunnyTruth(std::string& why)
   truth.Sample = [mesh](std::size_t n, double delta) { return faithful::test::SampleMesh(*mesh, n, delta, 11); };
   truth.Dense = faithful::test::SampleMesh(*mesh, 100000, 0.0, 77);
   truth.Euler = 2;
-  MeasureReach(*mesh, truth);
+  truth.Mesh = mesh;
   return truth;
 }
 
@@ -456,16 +465,23 @@ int main(int argc, char** argv)
   };
   const Method methods[] = { { "faithful", Faithful }, { "jet+AF", JetAdvancingFront },
     { "scale-space", ScaleSpace }, { "Poisson", Poisson } };
-  // (shape, noise over the diagonal): the bunny at 0.05% (within the thesis's noise bound
-  // delta <= lfs / 10 at its ears, the "reach" line), 0.1% and 0.25% (beyond it), the
-  // genus-2 chain at the largest noise of the tests.
-  const std::pair<const Truth*, double> cases[] = { { &truths[0], 0.0005 }, { &truths[0], 0.001 },
+  // (shape, noise over the diagonal): the bunny at 0.05% (the "reach" line's bound does
+  // not exclude the thesis's delta <= lfs / 10 at its ears), 0.1% and 0.25% (beyond it
+  // there), the genus-2 chain at the largest noise of the tests.
+  const std::pair<Truth*, double> cases[] = { { &truths[0], 0.0005 }, { &truths[0], 0.001 },
     { &truths[0], 0.0025 }, { &truths[1], 0.005 } };
+  bool anyCase = false;
   for (const auto& [truthPointer, relative] : cases)
   {
     if (onlyNoise > 0.0 && std::abs(relative - onlyNoise) > 1e-9)
     {
       continue;
+    }
+    anyCase = true;
+    if (truthPointer->Mesh && !truthPointer->ReachMeasured)
+    {
+      MeasureReach(*truthPointer->Mesh, *truthPointer); // ~10 s: only when the truth runs
+      truthPointer->ReachMeasured = true;
     }
     const Truth& truth = *truthPointer;
     for (const std::size_t n : sizes)
@@ -505,6 +521,11 @@ int main(int argc, char** argv)
         PrintRow(method.Name, report);
       }
     }
+  }
+  if (!anyCase)
+  {
+    std::printf("no case has noise %g (0.0005, 0.001, 0.0025: the bunny; 0.005: the chain)\n", onlyNoise);
+    return 1;
   }
   return 0;
 }

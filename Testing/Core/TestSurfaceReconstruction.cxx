@@ -625,7 +625,7 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the
   // extraction's at the ears: 59 before the fit of step 7, 7 after it).
   EXPECT_LT(4 * CountSelfIntersections(result.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
-  // The warning measures the ears at the holes: 1.6 sample spacings thick (the truth's
+  // The warning measures the ears at the holes: 2.0 sample spacings thick (the truth's
   // thinnest part, 0.0195, is 1.3 spacings; README "The reach of the model").
   const double spacings = ThicknessInWarning(result);
   EXPECT_GT(spacings, 1.0);
@@ -686,6 +686,9 @@ TEST(SurfaceReconstruction, ClosedExtractionSplitsChordsUpToTwoUnits)
   const SurfaceReconstructionResult result = ReconstructSurface(samples, SurfaceReconstructionParameters{});
   ASSERT_TRUE(result.Topology.IsClosedManifold());
   EXPECT_EQ(result.Topology.EulerCharacteristic, 2);
+  EXPECT_TRUE(std::any_of(result.Warnings.begin(), result.Warnings.end(),
+    [](const std::string& w) { return w.find("left holes; reconstructed closed at") != std::string::npos; }))
+    << "the case no longer goes through the half-unit retry";
   const test::DistanceSummary d = DistanceToBunny(bunny, result.Surface, 100000);
   EXPECT_LT(d.Hausdorff / diagonal, 0.0018);
   EXPECT_LT(d.Mean / diagonal, 0.00012);

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -316,12 +315,14 @@ SampleFitParameters FitParameters(const SurfaceReconstructionParameters& paramet
 }
 
 /// Where the output has holes in a thin part, how thick that part is, in sample spacings
-/// (sqrt(output area / samples)); 0 when it cannot be measured (no boundary, or the rim
-/// of an open sample: no other sheet faces it). At each boundary vertex p with normal n,
-/// the thickness is the distance along n to the nearest selected centre c that lies within
-/// one spacing of the line p + t n, beyond half a spacing and the band of c's cylinder
-/// (not p's own sheet), with its normal within 30 degrees of n's line; the median over
-/// the boundary vertices, when at least a tenth (and 5) of them have one.
+/// (sqrt(output area / samples)); 0 when it cannot be measured (no boundary, or no sheet
+/// faces the boundary within 8 spacings, as at the rim of an open sample such as a
+/// hemisphere; a rim with another sheet close in front of it is measured as a thin part).
+/// At each boundary vertex p with normal n, the thickness is the distance along n to the
+/// nearest selected centre c that lies within one spacing of the line p + t n, beyond half
+/// a spacing and twice c's cylinder height (the noise band: not p's own sheet), with its
+/// normal within 30 degrees of n's line; the median over the boundary vertices that have
+/// one, when at least a tenth of all (and 5) have one. One median over all the holes.
 double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t sampleCount)
 {
   const TriangleMesh& surface = result.Surface;
@@ -367,8 +368,8 @@ double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t
     }
     const Vec3& p = surface.Points[v];
     const Vec3 n = result.SurfaceNormals[v].normalized();
-    tree.WithinRadius(p, 4.0 * spacing, ids);
-    double nearest = INFINITY;
+    tree.WithinRadius(p, 8.0 * spacing, ids);
+    double nearest = std::numeric_limits<double>::infinity();
     for (const std::uint32_t i : ids)
     {
       const CenterPoint<3>& c = result.Centers[centre[i]];
@@ -399,13 +400,13 @@ std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result, std::s
   std::string thin;
   if (const double spacings = ThicknessNearHoles(result, sampleCount); spacings > 0.0)
   {
-    // The bunny's ears (README, "The reach of the model"), about 0.02 thick, closed at
-    // 1e5 samples (4.0-4.3 spacings), not at 5e4 (3.1) or below.
-    char text[200];
-    std::snprintf(text, sizeof text,
-      "; near the holes the surface is about %.1f sample spacings (sqrt(area / samples)) thick, and thin parts "
-      "were measured to close from about 4: more samples are needed there", spacings);
-    thin = text;
+    // The bunny's ears (README, "The reach of the model"), 0.0195-0.021 thick on the
+    // truth, closed at 1e5 samples (that thickness is 4.0-4.3 spacings), not at 5e4 (3.1)
+    // or below. Tenths by integers: the text does not depend on the C locale.
+    const long tenths = std::lround(10.0 * spacings);
+    thin = "; near the holes the surface is about " + std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) +
+      " sample spacings (sqrt(area / samples)) thick, and thin parts of the Stanford bunny were measured to close "
+      "from about 4: more samples are needed there";
   }
   return "the output is not a closed 2-manifold (" + std::to_string(result.Topology.BoundaryEdges) +
     " boundary edges, " + std::to_string(result.Topology.NonManifoldEdges) + " non-manifold edges, " +
@@ -743,7 +744,7 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     }
     PointList<3> fittedNormals;
     SampleFitParameters fitParameters = FitParameters(parameters, result.FeatureSize);
-    if (IsClosed(result))
+    if (IsClosed(result)) // closed after the repair: no chord spans an open hole (SampleFit.h)
     {
       fitParameters.LongestSplitEdge = std::max(fitParameters.LongestSplitEdge, 2.0);
     }

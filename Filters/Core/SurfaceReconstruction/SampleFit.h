@@ -61,10 +61,11 @@ struct SampleFitParameters
   /// surface), and a midpoint moves by at most the band plus L^2 / (4 unit), twice the sag
   /// of a chord of length L on a surface of curvature 1 / unit. <= 0: no such limits.
   double FeatureSize = 0.0;
-  /// 1 where the surface may have holes; the pipeline sets 2 on a closed extraction (no
-  /// chord spans a hole there, and a closed retry at half the unit has no longer edge):
-  /// the bunny at 1e5 samples and 0.05% noise keeps a chord of 1 to 1.5 units across its
-  /// ear's rim, 0.0041 off the surface, with 1 (Hausdorff/diag 0.0026; 0.0013 with 2).
+  /// 1 where the surface may have holes; the pipeline sets 2 when the output is closed
+  /// after the repair (no chord spans an open hole; the patches of filled holes have
+  /// samples under them, and a closed retry at half the unit has no longer edge): the
+  /// bunny at 1e5 samples and 0.05% noise keeps a chord of 1 to 1.5 units across its ear's
+  /// rim, 0.0041 off the surface, with 1 (Hausdorff/diag 0.0026; 0.0013 with 2).
   double LongestSplitEdge = 1.0;
   /// false: the least-squares intercept alone (non-uniform noise, trimming on).
   bool UniformNoise = true;
