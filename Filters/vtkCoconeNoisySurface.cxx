@@ -47,6 +47,7 @@ vtkCoconeNoisySurface::vtkCoconeNoisySurface()
   this->FitToSamples = defaults.Fit.FitVertices;
   this->SubdivisionLevels = defaults.Fit.SubdivisionLevels;
   this->RepairSurface = defaults.RepairSurface;
+  this->RemoveCrossings = defaults.RemoveCrossings;
   this->FeatureSizeIterations = defaults.FeatureSizeIterations;
   this->NumberOfThreads = static_cast<int>(defaults.Estimation.Threads);
 }
@@ -65,6 +66,7 @@ void vtkCoconeNoisySurface::UseThesisConstants()
   this->FitToSamples = none.FitVertices;
   this->SubdivisionLevels = none.SubdivisionLevels;
   this->RepairSurface = false;
+  this->RemoveCrossings = false;
   this->Modified();
 }
 
@@ -120,6 +122,7 @@ int vtkCoconeNoisySurface::RequestData(
   parameters.Fit.FitVertices = this->FitToSamples;
   parameters.Fit.SubdivisionLevels = this->SubdivisionLevels;
   parameters.RepairSurface = this->RepairSurface;
+  parameters.RemoveCrossings = this->RemoveCrossings;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
 
   faithful::SurfaceReconstructionResult result;
@@ -158,6 +161,7 @@ int vtkCoconeNoisySurface::RequestData(
   AddFieldValue(surfaceOutput, "RemovedUnsupported", static_cast<double>(result.Cocone.RemovedUnsupported));
   AddFieldValue(surfaceOutput, "RemovedNonManifold", static_cast<double>(result.Cocone.RemovedNonManifold));
   AddFieldValue(surfaceOutput, "HolesFilled", static_cast<double>(result.Cocone.HolesFilled));
+  AddFieldValue(surfaceOutput, "RemovedCrossing", static_cast<double>(result.RemovedCrossing));
   AddFieldValue(surfaceOutput, "Closed", result.Topology.IsClosedManifold() ? 1.0 : 0.0);
   AddFieldValue(surfaceOutput, "Components", static_cast<double>(result.Topology.Components));
   AddFieldValue(surfaceOutput, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
@@ -225,6 +229,7 @@ void vtkCoconeNoisySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FitToSamples: " << (this->FitToSamples ? "On" : "Off") << "\n";
   os << indent << "SubdivisionLevels: " << this->SubdivisionLevels << "\n";
   os << indent << "RepairSurface: " << (this->RepairSurface ? "On" : "Off") << "\n";
+  os << indent << "RemoveCrossings: " << (this->RemoveCrossings ? "On" : "Off") << "\n";
   os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";

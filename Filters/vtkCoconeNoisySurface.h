@@ -16,7 +16,8 @@
  * samples, and edges whose fitted midpoint is significantly off the chord are split
  * (topology unchanged); with RepairSurface, triangles no samples lie under are removed,
  * and an extraction that is not a closed manifold is made one where the samples support
- * it (non-manifold edges resolved, holes with samples under them closed).
+ * it (non-manifold edges resolved, holes with samples under them closed); with
+ * RemoveCrossings, an output that is still open has its crossing triangles removed.
  *
  * Lengths are in units of the minimum local feature size, FeatureSize (0 = estimate it
  * from the data: see README). The output does not depend on the position, orientation
@@ -30,8 +31,9 @@
  * SourceSampleId (the sample of the vertex's
  * centre, -1 for a subdivision vertex); field data FeatureSize,
  * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, RemovedUnsupported,
- * RemovedNonManifold, HolesFilled, Closed, Components, EulerCharacteristic,
- * SelfIntersections (crossing pairs of triangles, up to 1000; a warning when any).
+ * RemovedNonManifold, HolesFilled, RemovedCrossing, Closed, Components,
+ * EulerCharacteristic, SelfIntersections (crossing pairs of triangles, up to 1000; a
+ * warning when any).
  * Output port 1: every estimated centre point (one vertex each) with arrays
  * EstimatedNormal, InitialRadius (r_p), CoarseRadius, CoarseWidth, TubeRadius,
  * CylinderHeight, RefinedCount, CoarseConverged, Selected (1 selected, 0 pruned,
@@ -196,6 +198,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Beyond the thesis: an output that is not closed (a sample too sparse at a thin part,
+   * whose sheets the extraction then crosses: the bunny's ears at 1e4 samples) has the
+   * triangles of its crossing pairs removed and is made a 2-manifold again, so that it is
+   * embedded; its holes grow by those triangles (field RemovedCrossing). A closed output
+   * is never cut open. Default on; off for the thesis's output.
+   */
+  vtkSetMacro(RemoveCrossings, bool);
+  vtkGetMacro(RemoveCrossings, bool);
+  vtkBooleanMacro(RemoveCrossings, bool);
+  ///@}
+
+  ///@{
   /** Rounds of the feature-size estimate when FeatureSize is 0. Default 2. */
   vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
   vtkGetMacro(FeatureSizeIterations, int);
@@ -246,6 +261,7 @@ protected:
   bool FitToSamples;
   int SubdivisionLevels;
   bool RepairSurface;
+  bool RemoveCrossings;
   int FeatureSizeIterations;
   int NumberOfThreads;
   double UsedFeatureSize = 0.0;

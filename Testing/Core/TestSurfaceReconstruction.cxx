@@ -622,20 +622,33 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   EXPECT_TRUE(result.Topology.Orientable);
   EXPECT_LT(result.Topology.BoundaryEdges, plain.Topology.BoundaryEdges);
   EXPECT_GT(result.Cocone.HolesFilled, 0u);
-  // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the
-  // extraction's at the ears: 59 before the fit of step 7, 7 after it).
-  EXPECT_LT(4 * CountSelfIntersections(result.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
   // The warning measures the ears at the holes: 2.0 sample spacings thick (the truth's
   // thinnest part, 0.0195, is 1.3 spacings; README "The reach of the model").
   const double spacings = ThicknessInWarning(result);
   EXPECT_GT(spacings, 1.0);
   EXPECT_LT(spacings, 2.5);
-  // The crossings left are reported, with a warning.
-  EXPECT_EQ(result.SelfIntersections,
-    CountSelfIntersections(result.Surface, SurfaceReconstructionResult::SelfIntersectionLimit));
-  EXPECT_EQ(result.SelfIntersections > 0,
-    std::any_of(result.Warnings.begin(), result.Warnings.end(),
-      [](const std::string& w) { return w.find("crosses itself") != std::string::npos; }));
+  // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the
+  // extraction's at the ears: 59 before the fit of step 7, 7 after it), and none once
+  // RemoveCrossings has taken out their 13 triangles.
+  SurfaceReconstructionParameters keepCrossings;
+  keepCrossings.RemoveCrossings = false;
+  const SurfaceReconstructionResult crossing = ReconstructSurface(samples, keepCrossings);
+  EXPECT_LT(4 * CountSelfIntersections(crossing.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
+  EXPECT_GT(crossing.SelfIntersections, 0u) << "the case no longer crosses itself";
+  EXPECT_EQ(crossing.SelfIntersections,
+    CountSelfIntersections(crossing.Surface, SurfaceReconstructionResult::SelfIntersectionLimit));
+  EXPECT_TRUE(std::any_of(crossing.Warnings.begin(), crossing.Warnings.end(),
+    [](const std::string& w) { return w.find("crosses itself") != std::string::npos; }));
+  EXPECT_EQ(crossing.RemovedCrossing, 0u);
+  EXPECT_EQ(result.SelfIntersections, 0u);
+  EXPECT_EQ(CountSelfIntersections(result.Surface, 1), 0u);
+  EXPECT_GT(result.RemovedCrossing, 0u);
+  EXPECT_LT(result.RemovedCrossing, result.Surface.Triangles.size() / 100);
+  EXPECT_TRUE(std::any_of(result.Warnings.begin(), result.Warnings.end(),
+    [](const std::string& w) { return w.find("triangles removed there (RemoveCrossings)") != std::string::npos; }));
+  // The removal keeps the per-vertex data parallel to the points.
+  EXPECT_EQ(result.SurfaceNormals.size(), result.Surface.Points.size());
+  EXPECT_EQ(result.SurfaceCenter.size(), result.Surface.Points.size());
   double volume = 0.0; // positive when oriented outward
   for (const Triangle& t : result.Surface.Triangles)
   {

@@ -46,11 +46,12 @@ def main():
         failures.append("three points: no error, or a non-empty output")
 
     f = vtkCoconeNoisySurface()
-    if not f.GetRepairSurface():
-        failures.append("RepairSurface is off by default")
+    if not f.GetRepairSurface() or not f.GetRemoveCrossings():
+        failures.append("RepairSurface %d, RemoveCrossings %d by default" % (f.GetRepairSurface(), f.GetRemoveCrossings()))
     f.UseThesisConstants()
-    if f.GetRepairSurface() or f.GetFitToSamples():
-        failures.append("UseThesisConstants: RepairSurface %d, FitToSamples %d" % (f.GetRepairSurface(), f.GetFitToSamples()))
+    if f.GetRepairSurface() or f.GetFitToSamples() or f.GetRemoveCrossings():
+        failures.append("UseThesisConstants: RepairSurface %d, FitToSamples %d, RemoveCrossings %d"
+                        % (f.GetRepairSurface(), f.GetFitToSamples(), f.GetRemoveCrossings()))
     if abs(f.GetGamma() - 0.125) > 1e-12 or abs(f.GetPruningExponent() - 0.125) > 1e-12 or not f.GetEstimateAllCenters():
         failures.append("UseThesisConstants: Gamma %g, PruningExponent %g, EstimateAllCenters %d"
                         % (f.GetGamma(), f.GetPruningExponent(), f.GetEstimateAllCenters()))

@@ -470,6 +470,17 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="RemoveCrossings"
+                         command="SetRemoveCrossings"
+                         label="Remove Crossings"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation short_help="Remove the triangles of crossing pairs from an output that is not closed.">
+          Beyond the thesis: an output that is not closed (a sample too sparse at a thin part, whose sheets the extraction then crosses) has the triangles of its crossing pairs removed and is made a 2-manifold again, so that it is embedded; its holes grow by those triangles. A closed output is never cut open. Off for the thesis's output.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="FeatureSizeIterations"
                          command="SetFeatureSizeIterations"
                          label="Feature Size Iterations"

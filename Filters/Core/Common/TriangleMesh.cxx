@@ -433,8 +433,17 @@ struct EnoughIntersections
 };
 } // namespace
 
-std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
+namespace
 {
+/// Calls crossing(a, b) for pairs of triangles (indices) that intersect other than along
+/// their shared vertices or edge (exact predicates), until it has been called `limit` times.
+void ForEachCrossingPair(const TriangleMesh& mesh, std::size_t limit,
+  const std::function<void(std::uint32_t, std::uint32_t)>& crossing)
+{
+  if (limit == 0)
+  {
+    return;
+  }
   LargeVector<TriangleBox> boxes;
   boxes.reserve(mesh.Triangles.size());
   TriangleBox box;
@@ -446,10 +455,15 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
     }
   }
   std::size_t count = 0;
+  const Triangle* first = mesh.Triangles.data();
   auto test = [&](const TriangleBox& a, const TriangleBox& b) {
-    if (TrianglesIntersect(mesh, *a.handle(), *b.handle()) && ++count >= limit)
+    if (TrianglesIntersect(mesh, *a.handle(), *b.handle()))
     {
-      throw EnoughIntersections{};
+      crossing(static_cast<std::uint32_t>(a.handle() - first), static_cast<std::uint32_t>(b.handle() - first));
+      if (++count >= limit)
+      {
+        throw EnoughIntersections{};
+      }
     }
   };
   try
@@ -461,7 +475,21 @@ std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
   catch (const EnoughIntersections&)
   {
   }
+}
+} // namespace
+
+std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit)
+{
+  std::size_t count = 0;
+  ForEachCrossingPair(mesh, limit, [&](std::uint32_t, std::uint32_t) { ++count; });
   return count;
+}
+
+std::vector<char> CrossingTriangles(const TriangleMesh& mesh, std::size_t limit)
+{
+  std::vector<char> crossing(mesh.Triangles.size(), 0);
+  ForEachCrossingPair(mesh, limit, [&](std::uint32_t a, std::uint32_t b) { crossing[a] = crossing[b] = 1; });
+  return crossing;
 }
 
 bool PatchIntersects(const TriangleMesh& mesh, const std::vector<Triangle>& patch)

@@ -210,6 +210,9 @@ PointList<3> VertexNormals(const TriangleMesh& mesh);
 /// edge (exact predicates); stops counting at `limit`.
 std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit = 1);
 
+/// Marks (1) both triangles of each crossing pair, for the first `limit` pairs found.
+std::vector<char> CrossingTriangles(const TriangleMesh& mesh, std::size_t limit);
+
 /// Whether a patch (triangles over the mesh's points, not yet in it) meets itself or the
 /// mesh anywhere but at shared vertices and edges (exact predicates).
 bool PatchIntersects(const TriangleMesh& mesh, const std::vector<Triangle>& patch);

@@ -394,6 +394,46 @@ double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t
   return thickness[thickness.size() / 2] / spacing;
 }
 
+/// RemoveCrossings: the triangles of every crossing pair removed, then MakeManifold; the
+/// copies it makes of a pinched vertex coincide with it (the fit has run), so the fans
+/// that touch there cross too and go in the next round. Keeps SurfaceCenter and
+/// SurfaceNormals parallel to the points. Returns the number of triangles removed.
+std::size_t RemoveCrossingTriangles(SurfaceReconstructionResult& result)
+{
+  TriangleMesh& surface = result.Surface;
+  constexpr std::size_t smallestPiece = 20; // as the repair's debris
+  std::size_t removed = 0;
+  for (int round = 0; round < 8; ++round)
+  {
+    const std::vector<char> crossing = CrossingTriangles(surface, surface.Triangles.size());
+    const std::size_t cut = RemoveTriangles(surface.Triangles, crossing);
+    if (cut == 0)
+    {
+      break;
+    }
+    removed += cut;
+    std::vector<std::uint32_t> copyOf;
+    const std::size_t before = surface.Points.size();
+    removed += MakeManifold(surface, copyOf, smallestPiece);
+    for (std::size_t v = before; v < surface.Points.size(); ++v)
+    {
+      result.SurfaceCenter.push_back(result.SurfaceCenter[copyOf[v - before]]);
+      result.SurfaceNormals.push_back(result.SurfaceNormals[copyOf[v - before]]);
+    }
+  }
+  std::vector<std::uint32_t> centers;
+  PointList<3> normals;
+  for (const std::uint32_t v : KeepUsedVertices(surface))
+  {
+    centers.push_back(result.SurfaceCenter[v]);
+    normals.push_back(result.SurfaceNormals[v]);
+  }
+  result.SurfaceCenter = std::move(centers);
+  result.SurfaceNormals = std::move(normals);
+  result.Topology = AnalyzeTopology(surface.Triangles);
+  return removed;
+}
+
 /// The warning of an output that is not a closed, consistently oriented 2-manifold.
 std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result, std::size_t sampleCount)
 {
@@ -771,8 +811,16 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);
   }
-  // Once, from the output's topology: the repair and the fit's subdivision (which splits
-  // boundary edges too) change it.
+  if (parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() && !IsClosed(result) &&
+    CountSelfIntersections(result.Surface, 1) > 0)
+  {
+    result.RemovedCrossing = RemoveCrossingTriangles(result);
+    result.Warnings.push_back("the output crossed itself (a part of the surface thinner than about two sample "
+                              "spacings): " + std::to_string(result.RemovedCrossing) +
+      " triangles removed there (RemoveCrossings)");
+  }
+  // Once, from the output's topology: the repair, the fit's subdivision (which splits
+  // boundary edges too) and the removal of crossings change it.
   if (!result.Surface.Triangles.empty() && !IsClosed(result))
   {
     result.Warnings.push_back(OpenSurfaceWarning(result, samples.size()));

@@ -63,6 +63,12 @@ struct SurfaceReconstructionParameters
   /// the rim of an open sample and a loop around a handle (its patch crosses the handle's
   /// inside) are not, and stay open.
   bool RepairSurface = true;
+  /// Beyond the thesis, with RepairSurface: an output that is not closed (the sample is too sparse at a thin
+  /// part, whose sheets the extraction then crosses: the bunny's ears at 1e4 samples) has
+  /// the triangles of its crossing pairs removed, and is made a 2-manifold again, so that
+  /// it is embedded; its holes grow by those triangles. A closed output is never cut open
+  /// (its crossings, none measured, are counted and reported either way).
+  bool RemoveCrossings = true;
   std::size_t MaxHoleEdges = 64;
   double MaxHoleDiameter = 6.0;
   std::size_t HoleSupportNeighbours = 32;
@@ -106,6 +112,8 @@ struct SurfaceReconstructionResult
   /// exact predicates), counted up to SelfIntersectionLimit; a warning says so when > 0.
   std::size_t SelfIntersections = 0;
   static constexpr std::size_t SelfIntersectionLimit = 1000;
+  /// Triangles removed because they crossed others (RemoveCrossings).
+  std::size_t RemovedCrossing = 0;
   std::vector<std::string> Warnings;
 };
 
