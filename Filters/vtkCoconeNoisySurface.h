@@ -203,7 +203,8 @@ public:
    * whose sheets the extraction then crosses: the bunny's ears at 1e4 samples) has the
    * triangles of its crossing pairs removed and is made a 2-manifold again, so that it is
    * embedded; its holes grow by those triangles (field RemovedCrossing). A closed output
-   * is never cut open. Default on; off for the thesis's output.
+   * is never cut open, nor one that would lose half its triangles. Only with
+   * RepairSurface (ignored when it is off). Default on; off for the thesis's output.
    */
   vtkSetMacro(RemoveCrossings, bool);
   vtkGetMacro(RemoveCrossings, bool);

@@ -646,9 +646,24 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   EXPECT_LT(result.RemovedCrossing, result.Surface.Triangles.size() / 100);
   EXPECT_TRUE(std::any_of(result.Warnings.begin(), result.Warnings.end(),
     [](const std::string& w) { return w.find("triangles removed there (RemoveCrossings)") != std::string::npos; }));
-  // The removal keeps the per-vertex data parallel to the points.
-  EXPECT_EQ(result.SurfaceNormals.size(), result.Surface.Points.size());
-  EXPECT_EQ(result.SurfaceCenter.size(), result.Surface.Points.size());
+  // The removal keeps the per-vertex data with its points: every vertex's centre is one
+  // of the selected centres (or a subdivision's) within two units of it (a shifted index
+  // would point across the surface; at the ears the fits move a few vertices by up to 1.1
+  // units, as without the removal), and the point normals follow the triangles that stay.
+  ASSERT_EQ(result.SurfaceCenter.size(), result.Surface.Points.size());
+  ASSERT_EQ(result.SurfaceNormals.size(), result.Surface.Points.size());
+  const PointList<3> fromTriangles = VertexNormals(result.Surface);
+  std::size_t wrongCentre = 0, wrongNormal = 0;
+  for (std::size_t v = 0; v < result.Surface.Points.size(); ++v)
+  {
+    const std::uint32_t c = result.SurfaceCenter[v];
+    wrongCentre += c == FitVertex::NewVertex ? 0 : (c >= result.Centers.size() || result.Selected[c] != 1 ||
+                                                     (result.Centers[c].Center - result.Surface.Points[v]).norm() >
+                                                       2.0 * result.FeatureSize);
+    wrongNormal += result.SurfaceNormals[v].dot(fromTriangles[v]) > 0.5 ? 0 : 1;
+  }
+  EXPECT_EQ(wrongCentre, 0u);
+  EXPECT_EQ(wrongNormal, 0u);
   double volume = 0.0; // positive when oriented outward
   for (const Triangle& t : result.Surface.Triangles)
   {

@@ -3,7 +3,9 @@
 // 0.4% of the diagonal) gives a closed oriented genus-1 manifold near the torus (fitted to
 // the samples, some edges split), matching
 // the stored baseline CoconeTorus.vtp; the real scans kitten (genus 1) and bunny vertices
-// (genus 0) give closed manifolds of their genus; the centre-point output has its arrays.
+// (genus 0) give closed manifolds of their genus; the centre-point output has its arrays;
+// the bunny at 1e4 noisy samples loses its crossing triangles (RemoveCrossings), and keeps
+// them, counted, with the option off.
 #include "CoconeTestData.h"
 #include "FaithfulRegression.h"
 #include "FaithfulTestData.h"
@@ -55,6 +57,19 @@ void CheckSurface(vtkPolyData* surface, long euler, const std::string& name)
     disagree += (std::abs(n.norm() - 1.0) < 1e-9 && n.dot(fromMesh[i]) > 0.5) ? 0 : 1;
   }
   Check(disagree == 0, name + ": normals follow the orientation (" + std::to_string(disagree) + " disagree)");
+}
+
+/// n uniform area samples of the Stanford bunny (Testing/Data), moved along the normal
+/// uniformly within 0.1% of its diagonal (the benchmark's samples).
+faithful::PointList<3> NoisyBunny(std::size_t n)
+{
+  const faithful::TriangleMesh bunny = faithful_test::TriangleMeshOf(faithful_test::ReadOffFile("bunny00.off"));
+  faithful::Box3 box;
+  for (const faithful::Vec3& p : bunny.Points)
+  {
+    box.Add(p);
+  }
+  return faithful::test::SampleMesh(bunny, n, 0.001 * box.Diagonal(), 11);
 }
 } // namespace
 
@@ -137,13 +152,7 @@ int TestCoconeNoisySurface(int, char*[])
   // The bunny area-sampled (1e5 samples, noise 0.1% of the diagonal): the estimated unit
   // leaves holes at the ears, the retry at half of it closes the surface.
   {
-    const faithful::TriangleMesh bunny = faithful_test::TriangleMeshOf(faithful_test::ReadOffFile("bunny00.off"));
-    faithful::Box3 box;
-    for (const faithful::Vec3& p : bunny.Points)
-    {
-      box.Add(p);
-    }
-    const faithful::PointList<3> noisy = faithful::test::SampleMesh(bunny, 100000, 0.001 * box.Diagonal(), 11);
+    const faithful::PointList<3> noisy = NoisyBunny(100000);
     vtkNew<vtkCoconeNoisySurface> scan;
     scan->SetInputData(faithful_test::PointCloud(noisy));
     scan->Update();
@@ -153,6 +162,25 @@ int TestCoconeNoisySurface(int, char*[])
     const double estimate = faithful::EstimateSurfaceFeatureSize(noisy, faithful::SurfaceReconstructionParameters{});
     Check(std::abs(faithful_test::FieldValue(scan->GetOutput(), "FeatureSize") - 0.5 * estimate) <= 1e-9 * estimate,
       "bunny 1e5 samples: reconstructed at half the estimated feature size");
+  }
+  // The bunny at 1e4 samples: an open output whose extraction crosses itself at the ears.
+  // RemoveCrossings (default on) takes the crossing triangles out; off, they stay and are
+  // counted.
+  {
+    const faithful::PointList<3> noisy = NoisyBunny(10000);
+    vtkNew<vtkCoconeNoisySurface> sparse;
+    sparse->SetInputData(faithful_test::PointCloud(noisy));
+    sparse->Update();
+    const faithful::TriangleMesh removed = faithful_test::TriangleMeshOf(sparse->GetOutput());
+    Check(faithful_test::FieldValue(sparse->GetOutput(), "RemovedCrossing") > 0.0, "bunny 1e4: crossing triangles removed");
+    Check(faithful_test::FieldValue(sparse->GetOutput(), "SelfIntersections") == 0.0 &&
+        faithful::CountSelfIntersections(removed) == 0,
+      "bunny 1e4: no crossing left");
+    sparse->RemoveCrossingsOff();
+    sparse->Update();
+    Check(faithful_test::FieldValue(sparse->GetOutput(), "RemovedCrossing") == 0.0, "bunny 1e4, RemoveCrossings off: none removed");
+    Check(faithful_test::FieldValue(sparse->GetOutput(), "SelfIntersections") > 0.0,
+      "bunny 1e4, RemoveCrossings off: the crossings are counted");
   }
   return failures == 0 ? 0 : 1;
 }

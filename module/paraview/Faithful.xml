@@ -477,7 +477,7 @@
                          default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation short_help="Remove the triangles of crossing pairs from an output that is not closed.">
-          Beyond the thesis: an output that is not closed (a sample too sparse at a thin part, whose sheets the extraction then crosses) has the triangles of its crossing pairs removed and is made a 2-manifold again, so that it is embedded; its holes grow by those triangles. A closed output is never cut open. Off for the thesis's output.
+          Beyond the thesis: an output that is not closed (a sample too sparse at a thin part, whose sheets the extraction then crosses) has the triangles of its crossing pairs removed and is made a 2-manifold again, so that it is embedded; its holes grow by those triangles. A closed output is never cut open, nor one that would lose half its triangles. Only with Repair Surface (ignored when it is off). Off for the thesis's output.
         </Documentation>
       </IntVectorProperty>
 
@@ -509,8 +509,9 @@
         <Documentation>
           The triangle mesh, oriented outwards, with point data Normals and
           SourceSampleId; field data FeatureSize, FeatureSizeEstimated, CoconeAngleUsed,
-          NotConverged, Outliers, Closed, Components, EulerCharacteristic,
-          SelfIntersections (crossing pairs of triangles, a warning when any).
+          NotConverged, Outliers, RemovedUnsupported, RemovedNonManifold, HolesFilled,
+          RemovedCrossing, Closed, Components, EulerCharacteristic, SelfIntersections
+          (crossing pairs of triangles, a warning when any).
         </Documentation>
       </OutputPort>
       <OutputPort index="1" name="Center Points">

@@ -394,16 +394,24 @@ double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t
   return thickness[thickness.size() / 2] / spacing;
 }
 
-/// RemoveCrossings: the triangles of every crossing pair removed, then MakeManifold; the
-/// copies it makes of a pinched vertex coincide with it (the fit has run), so the fans
-/// that touch there cross too and go in the next round. Keeps SurfaceCenter and
-/// SurfaceNormals parallel to the points. Returns the number of triangles removed.
-std::size_t RemoveCrossingTriangles(SurfaceReconstructionResult& result)
+/// RemoveCrossings, on an output that is not closed: the triangles of every crossing pair
+/// removed, then MakeManifold; the copies it makes of a pinched vertex coincide with it
+/// (the fit has run), so the fans that touch there cross too and go in the next round,
+/// until nothing crosses (each round removes a triangle: at most as many rounds as
+/// triangles). Keeps SurfaceCenter and `parallel` (per-point data of the caller, may be
+/// null) parallel to the points; the caller recomputes SurfaceNormals. If the removal
+/// would take half the triangles or more, the output is left as it was (its crossings are
+/// then reported). Sets RemovedCrossing (the crossing triangles and those MakeManifold
+/// removed after them), Topology, and a warning.
+void RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* parallel)
 {
   TriangleMesh& surface = result.Surface;
+  const TriangleMesh original = surface;
+  const std::vector<std::uint32_t> originalCenters = result.SurfaceCenter;
+  const PointList<3> originalParallel = parallel ? *parallel : PointList<3>{};
   constexpr std::size_t smallestPiece = 20; // as the repair's debris
   std::size_t removed = 0;
-  for (int round = 0; round < 8; ++round)
+  for (std::size_t round = 0; round <= original.Triangles.size(); ++round)
   {
     const std::vector<char> crossing = CrossingTriangles(surface, surface.Triangles.size());
     const std::size_t cut = RemoveTriangles(surface.Triangles, crossing);
@@ -418,20 +426,54 @@ std::size_t RemoveCrossingTriangles(SurfaceReconstructionResult& result)
     for (std::size_t v = before; v < surface.Points.size(); ++v)
     {
       result.SurfaceCenter.push_back(result.SurfaceCenter[copyOf[v - before]]);
-      result.SurfaceNormals.push_back(result.SurfaceNormals[copyOf[v - before]]);
+      if (parallel)
+      {
+        parallel->push_back((*parallel)[copyOf[v - before]]);
+      }
     }
   }
+  if (2 * removed >= original.Triangles.size())
+  {
+    surface = original;
+    result.SurfaceCenter = originalCenters;
+    if (parallel)
+    {
+      *parallel = originalParallel;
+    }
+    result.Topology = AnalyzeTopology(surface.Triangles);
+    result.Warnings.push_back("the output crosses itself, and removing the crossing triangles would take " +
+      std::to_string(removed) + " of its " + std::to_string(original.Triangles.size()) +
+      ": it is left as it is (RemoveCrossings)");
+    return;
+  }
   std::vector<std::uint32_t> centers;
-  PointList<3> normals;
+  PointList<3> kept;
   for (const std::uint32_t v : KeepUsedVertices(surface))
   {
     centers.push_back(result.SurfaceCenter[v]);
-    normals.push_back(result.SurfaceNormals[v]);
+    if (parallel)
+    {
+      kept.push_back((*parallel)[v]);
+    }
   }
   result.SurfaceCenter = std::move(centers);
-  result.SurfaceNormals = std::move(normals);
+  if (parallel)
+  {
+    *parallel = std::move(kept);
+  }
   result.Topology = AnalyzeTopology(surface.Triangles);
-  return removed;
+  result.RemovedCrossing = removed;
+  result.Warnings.push_back("the output crossed itself (a part of the surface thinner than about two sample "
+                            "spacings): " + std::to_string(removed) + " triangles removed there (RemoveCrossings)");
+}
+
+/// Whether RemoveCrossings applies: on, with the repair, to an output that is not closed
+/// and crosses itself (a closed output is never cut open).
+bool CrossingsToRemove(const SurfaceReconstructionResult& result, const SurfaceReconstructionParameters& parameters)
+{
+  return parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() &&
+    !(AnalyzeTopology(result.Surface.Triangles).IsClosedManifold() && result.Cocone.OrientationConflicts == 0) &&
+    CountSelfIntersections(result.Surface, 1) > 0;
 }
 
 /// The warning of an output that is not a closed, consistently oriented 2-manifold.
@@ -795,6 +837,12 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     {
       result.SurfaceCenter[v] = vertices[v].Center;
     }
+    // Before the normals: the triangles' part of a vertex normal is taken from the
+    // triangles that stay.
+    if (CrossingsToRemove(result, parameters))
+    {
+      RemoveCrossingTriangles(result, &fittedNormals);
+    }
     // Point normals: the mean of the fitted surface's and the triangles' where the vertex
     // was fitted, the triangles' elsewhere. Mean errors measured (fitted / triangles /
     // mean): bunny 1e5 0.25% noise 4.8 / 5.2 / 4.8 deg, 0.1% 3.2 / 3.2 / 3.0; genus-4
@@ -811,13 +859,10 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);
   }
-  if (parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() && !IsClosed(result) &&
-    CountSelfIntersections(result.Surface, 1) > 0)
+  else if (CrossingsToRemove(result, parameters)) // no fit: the triangles' normals alone
   {
-    result.RemovedCrossing = RemoveCrossingTriangles(result);
-    result.Warnings.push_back("the output crossed itself (a part of the surface thinner than about two sample "
-                              "spacings): " + std::to_string(result.RemovedCrossing) +
-      " triangles removed there (RemoveCrossings)");
+    RemoveCrossingTriangles(result, nullptr);
+    result.SurfaceNormals = VertexNormals(result.Surface);
   }
   // Once, from the output's topology: the repair, the fit's subdivision (which splits
   // boundary edges too) and the removal of crossings change it.

@@ -67,7 +67,8 @@ struct SurfaceReconstructionParameters
   /// part, whose sheets the extraction then crosses: the bunny's ears at 1e4 samples) has
   /// the triangles of its crossing pairs removed, and is made a 2-manifold again, so that
   /// it is embedded; its holes grow by those triangles. A closed output is never cut open
-  /// (its crossings, none measured, are counted and reported either way).
+  /// (its crossings, none measured, are counted and reported either way), nor one that
+  /// would lose half its triangles. Off when RepairSurface is off.
   bool RemoveCrossings = true;
   std::size_t MaxHoleEdges = 64;
   double MaxHoleDiameter = 6.0;
@@ -112,7 +113,8 @@ struct SurfaceReconstructionResult
   /// exact predicates), counted up to SelfIntersectionLimit; a warning says so when > 0.
   std::size_t SelfIntersections = 0;
   static constexpr std::size_t SelfIntersectionLimit = 1000;
-  /// Triangles removed because they crossed others (RemoveCrossings).
+  /// Triangles removed by RemoveCrossings: those of crossing pairs, and the fans and small
+  /// pieces MakeManifold then removed.
   std::size_t RemovedCrossing = 0;
   std::vector<std::string> Warnings;
 };
