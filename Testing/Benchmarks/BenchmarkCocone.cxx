@@ -29,6 +29,7 @@
 
 #include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
 #include "Common/Parallel.h"
+#include "RestrictedDelaunay/TriangleMeshOracle.h"
 
 #include "BenchmarkMeshes.h"
 #include "ForkedRun.h"
@@ -112,73 +113,36 @@ struct Truth
   Vec3 ThinnestAt = Vec3::Zero();
 };
 
-/// Distance along the ray o + t d (|d| = 1) to its first crossing of the mesh beyond
-/// tMin (infinity if none): Moller-Trumbore on every triangle.
-double RayToMesh(const TriangleMesh& mesh, const Vec3& o, const Vec3& d, double tMin)
-{
-  double nearest = INFINITY;
-  for (const faithful::Triangle& t : mesh.Triangles)
-  {
-    const Vec3& a = mesh.Points[t[0]];
-    const Vec3 e1 = mesh.Points[t[1]] - a, e2 = mesh.Points[t[2]] - a;
-    const Vec3 p = d.cross(e2);
-    const double det = e1.dot(p);
-    if (std::abs(det) < 1e-300)
-    {
-      continue;
-    }
-    const Vec3 s = o - a;
-    const double u = s.dot(p) / det;
-    const Vec3 q = s.cross(e1);
-    const double v = d.dot(q) / det;
-    const double distance = e2.dot(q) / det;
-    if (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && distance > tMin && distance < nearest)
-    {
-      nearest = distance;
-    }
-  }
-  return nearest;
-}
-
 /// Where the thesis's model reaches on a mesh truth. The local feature size at x is at
 /// most half the distance g along the normal from x to the surface's next crossing, on
 /// either side (the medial ball tangent at x on that side cannot contain the crossing):
-/// g is the part's thickness, or the gap to another part. Over 10000 area samples of the
+/// g is the part's thickness, or the gap to another part. Over 10^5 area samples of the
 /// truth, the smallest g bounds the minimum feature size from above; measured against it,
 /// the sample spacing and the noise are lower bounds of the thesis's epsilon and delta.
 void MeasureReach(const TriangleMesh& mesh, Truth& truth)
 {
-  const PointList<3> faceNormals = faithful::TriangleNormals(mesh);
-  std::vector<double> cumulative;
-  for (const faithful::Triangle& t : mesh.Triangles)
-  {
-    truth.Area += 0.5 * (mesh.Points[t[1]] - mesh.Points[t[0]]).cross(mesh.Points[t[2]] - mesh.Points[t[0]]).norm();
-    cumulative.push_back(truth.Area);
-  }
-  std::mt19937_64 random(5);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const std::size_t count = 10000;
+  // The core's mesh oracle: a bounding-volume tree and exact segment/triangle tests.
+  const faithful::TriangleMeshOracle oracle(mesh);
+  truth.Area = oracle.Area();
+  PointList<3> normals;
+  const std::size_t count = 100000;
+  const PointList<3> where = faithful::test::SampleMesh(mesh, count, 0.0, 5, &normals);
   std::vector<double> gaps(count);
-  PointList<3> where(count);
-  std::vector<std::array<double, 3>> draws(count); // drawn in order: the same points on any thread count
-  for (auto& d : draws)
-  {
-    d = { unit(random), unit(random), unit(random) };
-  }
   faithful::ParallelFor(count, [&](std::size_t i) {
-    const std::size_t f = std::min<std::size_t>(
-      std::lower_bound(cumulative.begin(), cumulative.end(), draws[i][0] * truth.Area) - cumulative.begin(),
-      mesh.Triangles.size() - 1);
-    const faithful::Triangle& t = mesh.Triangles[f];
-    double a = draws[i][1], b = draws[i][2];
-    if (a + b > 1.0)
-    {
-      a = 1.0 - a, b = 1.0 - b;
-    }
-    const Vec3& p0 = mesh.Points[t[0]];
-    where[i] = p0 + a * (mesh.Points[t[1]] - p0) + b * (mesh.Points[t[2]] - p0);
     const double tMin = 1e-7 * truth.Diagonal;
-    gaps[i] = std::min(RayToMesh(mesh, where[i], faceNormals[f], tMin), RayToMesh(mesh, where[i], -faceNormals[f], tMin));
+    double gap = INFINITY;
+    std::vector<Vec3> hits;
+    for (const double side : { 1.0, -1.0 })
+    {
+      const Vec3 d = side * normals[i];
+      hits.clear();
+      oracle.Intersect(where[i] + tMin * d, where[i] + 2.0 * truth.Diagonal * d, hits);
+      for (const Vec3& h : hits)
+      {
+        gap = std::min(gap, (h - where[i]).norm());
+      }
+    }
+    gaps[i] = gap;
   }, nullptr, 0.0, 1.0);
   // Every g is the distance to a true crossing, so the smallest is a valid bound (a
   // point whose rays all miss, infinite, bounds nothing).

@@ -602,7 +602,7 @@ TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
 
 TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
 {
-  // 1e4 samples of the Stanford bunny (0.1% noise): the ears are 1.3 to 3 sample
+  // 1e4 samples of the Stanford bunny (0.1% noise): the ears are 1.2 to 3 sample
   // spacings thick, and the walk leaves non-manifold edges and holes there. The repair
   // keeps the flattest pair at each bad edge and closes the holes whose patch has samples
   // under it and crosses nothing (the ears' least-area patches cross the ears' sheets:
@@ -623,7 +623,7 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   EXPECT_LT(result.Topology.BoundaryEdges, plain.Topology.BoundaryEdges);
   EXPECT_GT(result.Cocone.HolesFilled, 0u);
   // The warning measures the ears at the holes: 2.0 sample spacings thick (the truth's
-  // thinnest part, 0.0195, is 1.3 spacings; README "The reach of the model").
+  // thinnest part, 0.0177, is 1.2 spacings; README "The reach of the model").
   const double spacings = ThicknessInWarning(result);
   EXPECT_GT(spacings, 1.0);
   EXPECT_LT(spacings, 2.5);

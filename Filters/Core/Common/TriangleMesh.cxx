@@ -308,6 +308,16 @@ PointList<3> TriangleNormals(const TriangleMesh& mesh)
   return normals;
 }
 
+double SurfaceArea(const TriangleMesh& mesh)
+{
+  double twice = 0.0;
+  for (const Triangle& tri : mesh.Triangles)
+  {
+    twice += AreaVector(mesh.Points, tri).norm();
+  }
+  return 0.5 * twice;
+}
+
 PointList<3> VertexNormals(const TriangleMesh& mesh)
 {
   PointList<3> normals(mesh.Points.size(), Vec3::Zero());

@@ -206,6 +206,9 @@ PointList<3> TriangleNormals(const TriangleMesh& mesh);
 /// Area-weighted vertex normals from the triangle orientation.
 PointList<3> VertexNormals(const TriangleMesh& mesh);
 
+/// Total area of the triangles.
+double SurfaceArea(const TriangleMesh& mesh);
+
 /// Number of pairs of triangles that intersect other than along their shared vertices or
 /// edge (exact predicates); stops counting at `limit`.
 std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit = 1);

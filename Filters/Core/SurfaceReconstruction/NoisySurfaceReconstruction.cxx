@@ -326,12 +326,7 @@ SampleFitParameters FitParameters(const SurfaceReconstructionParameters& paramet
 double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t sampleCount)
 {
   const TriangleMesh& surface = result.Surface;
-  double area = 0.0;
-  for (const Triangle& t : surface.Triangles)
-  {
-    area += 0.5 * (surface.Points[t[1]] - surface.Points[t[0]]).cross(surface.Points[t[2]] - surface.Points[t[0]]).norm();
-  }
-  const double spacing = std::sqrt(area / std::max<std::size_t>(1, sampleCount));
+  const double spacing = std::sqrt(SurfaceArea(surface) / std::max<std::size_t>(1, sampleCount));
   std::vector<char> boundary(surface.Points.size(), 0);
   const EdgeIndex edges(surface.Triangles);
   std::size_t boundaryVertices = 0;
@@ -402,10 +397,15 @@ double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t
 /// null) parallel to the points; the caller recomputes SurfaceNormals. If the removal
 /// would take half the triangles or more, the output is left as it was (its crossings are
 /// then reported). Sets RemovedCrossing (the crossing triangles and those MakeManifold
-/// removed after them), Topology, and a warning.
-void RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* parallel)
+/// removed after them), Topology, and a warning. True when the surface changed.
+bool RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* parallel)
 {
   TriangleMesh& surface = result.Surface;
+  std::vector<char> crossing = CrossingTriangles(surface, surface.Triangles.size());
+  if (std::none_of(crossing.begin(), crossing.end(), [](char c) { return c != 0; }))
+  {
+    return false; // nothing crosses: nothing to copy or remove
+  }
   const TriangleMesh original = surface;
   const std::vector<std::uint32_t> originalCenters = result.SurfaceCenter;
   const PointList<3> originalParallel = parallel ? *parallel : PointList<3>{};
@@ -413,7 +413,10 @@ void RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* 
   std::size_t removed = 0;
   for (std::size_t round = 0; round <= original.Triangles.size(); ++round)
   {
-    const std::vector<char> crossing = CrossingTriangles(surface, surface.Triangles.size());
+    if (round > 0)
+    {
+      crossing = CrossingTriangles(surface, surface.Triangles.size());
+    }
     const std::size_t cut = RemoveTriangles(surface.Triangles, crossing);
     if (cut == 0)
     {
@@ -444,7 +447,7 @@ void RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* 
     result.Warnings.push_back("the output crosses itself, and removing the crossing triangles would take " +
       std::to_string(removed) + " of its " + std::to_string(original.Triangles.size()) +
       ": it is left as it is (RemoveCrossings)");
-    return;
+    return false;
   }
   std::vector<std::uint32_t> centers;
   PointList<3> kept;
@@ -465,15 +468,15 @@ void RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* 
   result.RemovedCrossing = removed;
   result.Warnings.push_back("the output crossed itself (a part of the surface thinner than about two sample "
                             "spacings): " + std::to_string(removed) + " triangles removed there (RemoveCrossings)");
+  return true;
 }
 
 /// Whether RemoveCrossings applies: on, with the repair, to an output that is not closed
-/// and crosses itself (a closed output is never cut open).
+/// (a closed output is never cut open; the fit of step 7 does not change closedness, so
+/// the topology of the repair tells). Whether it crosses, RemoveCrossingTriangles finds.
 bool CrossingsToRemove(const SurfaceReconstructionResult& result, const SurfaceReconstructionParameters& parameters)
 {
-  return parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() &&
-    !(AnalyzeTopology(result.Surface.Triangles).IsClosedManifold() && result.Cocone.OrientationConflicts == 0) &&
-    CountSelfIntersections(result.Surface, 1) > 0;
+  return parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() && !IsClosed(result);
 }
 
 /// The warning of an output that is not a closed, consistently oriented 2-manifold.
@@ -482,13 +485,13 @@ std::string OpenSurfaceWarning(const SurfaceReconstructionResult& result, std::s
   std::string thin;
   if (const double spacings = ThicknessNearHoles(result, sampleCount); spacings > 0.0)
   {
-    // The bunny's ears (README, "The reach of the model"), 0.0195-0.021 thick on the
-    // truth, closed at 1e5 samples (that thickness is 4.0-4.3 spacings), not at 5e4 (3.1)
+    // The bunny's ears (README, "The reach of the model"), 0.0177 thick at the thinnest on
+    // the truth, closed at 1e5 samples (that thickness is 3.6 spacings), not at 5e4 (2.6)
     // or below. Tenths by integers: the text does not depend on the C locale.
     const long tenths = std::lround(10.0 * spacings);
     thin = "; near the holes the surface is about " + std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) +
       " sample spacings (sqrt(area / samples)) thick, and thin parts of the Stanford bunny were measured to close "
-      "from about 4: more samples are needed there";
+      "from about 3.5: more samples are needed there";
   }
   return "the output is not a closed 2-manifold (" + std::to_string(result.Topology.BoundaryEdges) +
     " boundary edges, " + std::to_string(result.Topology.NonManifoldEdges) + " non-manifold edges, " +
@@ -859,10 +862,9 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     }
     result.Topology = AnalyzeTopology(result.Surface.Triangles);
   }
-  else if (CrossingsToRemove(result, parameters)) // no fit: the triangles' normals alone
+  else if (CrossingsToRemove(result, parameters) && RemoveCrossingTriangles(result, nullptr))
   {
-    RemoveCrossingTriangles(result, nullptr);
-    result.SurfaceNormals = VertexNormals(result.Surface);
+    result.SurfaceNormals = VertexNormals(result.Surface); // no fit: the triangles' normals alone
   }
   // Once, from the output's topology: the repair, the fit's subdivision (which splits
   // boundary edges too) and the removal of crossings change it.
