@@ -2,6 +2,7 @@
 #include "vtkCoconeNoisySurface.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -48,6 +49,7 @@ vtkCoconeNoisySurface::vtkCoconeNoisySurface()
   this->SubdivisionLevels = defaults.Fit.SubdivisionLevels;
   this->RepairSurface = defaults.RepairSurface;
   this->RemoveCrossings = defaults.RemoveCrossings;
+  this->Watertight = defaults.Watertight;
   this->FeatureSizeIterations = defaults.FeatureSizeIterations;
   this->NumberOfThreads = static_cast<int>(defaults.Estimation.Threads);
 }
@@ -67,6 +69,7 @@ void vtkCoconeNoisySurface::UseThesisConstants()
   this->SubdivisionLevels = none.SubdivisionLevels;
   this->RepairSurface = false;
   this->RemoveCrossings = false;
+  this->Watertight = false;
   this->Modified();
 }
 
@@ -123,6 +126,7 @@ int vtkCoconeNoisySurface::RequestData(
   parameters.Fit.SubdivisionLevels = this->SubdivisionLevels;
   parameters.RepairSurface = this->RepairSurface;
   parameters.RemoveCrossings = this->RemoveCrossings;
+  parameters.Watertight = this->Watertight;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
 
   faithful::SurfaceReconstructionResult result;
@@ -152,6 +156,16 @@ int vtkCoconeNoisySurface::RequestData(
   }
   surfaceOutput->GetPointData()->SetNormals(normals);
   surfaceOutput->GetPointData()->AddArray(surfaceSamples);
+  const vtkIdType triangles = static_cast<vtkIdType>(result.Surface.Triangles.size());
+  auto certified = NamedArray<vtkUnsignedCharArray>("Certified", 1, triangles);
+  vtkIdType certifiedCount = 0;
+  for (vtkIdType t = 0; t < triangles; ++t)
+  {
+    const bool c = static_cast<std::size_t>(t) < result.Certified.size() && result.Certified[t];
+    certified->SetValue(t, c ? 1 : 0);
+    certifiedCount += c ? 1 : 0;
+  }
+  surfaceOutput->GetCellData()->AddArray(certified);
   using faithful::vtk::AddFieldValue;
   AddFieldValue(surfaceOutput, "FeatureSize", result.FeatureSize);
   AddFieldValue(surfaceOutput, "FeatureSizeEstimated", result.FeatureSizeEstimated ? 1.0 : 0.0);
@@ -166,6 +180,9 @@ int vtkCoconeNoisySurface::RequestData(
   AddFieldValue(surfaceOutput, "Components", static_cast<double>(result.Topology.Components));
   AddFieldValue(surfaceOutput, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
   AddFieldValue(surfaceOutput, "SelfIntersections", static_cast<double>(result.SelfIntersections));
+  AddFieldValue(surfaceOutput, "CertifiedFraction",
+    triangles ? static_cast<double>(certifiedCount) / static_cast<double>(triangles) : 0.0);
+  AddFieldValue(surfaceOutput, "UnfittedVertices", static_cast<double>(result.UnfittedVertices));
 
   // Port 1: the centre points.
   const vtkIdType c = static_cast<vtkIdType>(result.Centers.size());
@@ -230,6 +247,7 @@ void vtkCoconeNoisySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SubdivisionLevels: " << this->SubdivisionLevels << "\n";
   os << indent << "RepairSurface: " << (this->RepairSurface ? "On" : "Off") << "\n";
   os << indent << "RemoveCrossings: " << (this->RemoveCrossings ? "On" : "Off") << "\n";
+  os << indent << "Watertight: " << (this->Watertight ? "On" : "Off") << "\n";
   os << indent << "FeatureSizeIterations: " << this->FeatureSizeIterations << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "UsedFeatureSize: " << this->UsedFeatureSize << "\n";

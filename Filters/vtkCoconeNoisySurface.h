@@ -19,6 +19,17 @@
  * it (non-manifold edges resolved, holes with samples under them closed); with
  * RemoveCrossings, an output that is still open has its crossing triangles removed.
  *
+ * Watertight (default on, beyond the thesis): the output is the interface of an
+ * inside/outside labelling of the Delaunay tetrahedra of the selected centres, found by a
+ * minimum cut in the manner of Labatut, Pons and Keriven, "Robust and efficient surface
+ * reconstruction from range data", Computer Graphics Forum 28(8), 2009, with the
+ * oriented normals as votes and the thesis's Cocone triangles as the cheapest cut. It
+ * keeps the thesis's triangles where the extraction has them and completes the rest, so
+ * the output is a closed, oriented 2-manifold on every input, embedded before the fit
+ * (the fit's moves that would make it cross itself are undone). Cell data Certified says
+ * which triangles carry the thesis's guarantee. RepairSurface and RemoveCrossings apply
+ * only with Watertight off.
+ *
  * Lengths are in units of the minimum local feature size, FeatureSize (0 = estimate it
  * from the data: see README). The output does not depend on the position, orientation
  * or scale of the input. The thesis's asymptotic constants are impractical at real n;
@@ -33,7 +44,9 @@
  * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, RemovedUnsupported,
  * RemovedNonManifold, HolesFilled, RemovedCrossing, Closed, Components,
  * EulerCharacteristic, SelfIntersections (crossing pairs of triangles, up to 1000; a
- * warning when any).
+ * warning when any), CertifiedFraction, UnfittedVertices; cell data Certified (1 where
+ * the triangle is, or was split from, a triangle of the thesis's Cocone extraction; 0
+ * where it was completed).
  * Output port 1: every estimated centre point (one vertex each) with arrays
  * EstimatedNormal, InitialRadius (r_p), CoarseRadius, CoarseWidth, TubeRadius,
  * CylinderHeight, RefinedCount, CoarseConverged, Selected (1 selected, 0 pruned,
@@ -212,6 +225,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Beyond the thesis: the output is the interface of the inside/outside labelling of
+   * the Delaunay tetrahedra of the selected centres (see the class description): closed,
+   * oriented and a 2-manifold on every input, the thesis's triangles kept where its
+   * extraction has them. Default on; off for the thesis's output (then RepairSurface and
+   * RemoveCrossings apply).
+   */
+  vtkSetMacro(Watertight, bool);
+  vtkGetMacro(Watertight, bool);
+  vtkBooleanMacro(Watertight, bool);
+  ///@}
+
+  ///@{
   /** Rounds of the feature-size estimate when FeatureSize is 0. Default 2. */
   vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
   vtkGetMacro(FeatureSizeIterations, int);
@@ -263,6 +289,7 @@ protected:
   int SubdivisionLevels;
   bool RepairSurface;
   bool RemoveCrossings;
+  bool Watertight;
   int FeatureSizeIterations;
   int NumberOfThreads;
   double UsedFeatureSize = 0.0;

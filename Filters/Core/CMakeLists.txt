@@ -19,6 +19,7 @@ add_library(FaithfulCore
   CurveReconstruction/NNCrust.cxx
   CurveReconstruction/NoisyCurveReconstruction.cxx
   SurfaceReconstruction/Cocone.cxx
+  SurfaceReconstruction/DelaunayLabelling.cxx
   SurfaceReconstruction/SampleFit.cxx
   SurfaceReconstruction/NoisySurfaceReconstruction.cxx)
 add_library(Faithful::Core ALIAS FaithfulCore)

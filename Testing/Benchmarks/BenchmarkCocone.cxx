@@ -25,7 +25,12 @@
 // intersections, exact predicates, counted up to 1000). A child is stopped after
 // --timeout seconds (default 600) of its method; the measurements come after.
 //
+// --models a.off,b.off replaces those cases by closed meshes, each with uniform noise 0.2%
+// and 0.5% of the diagonal, Gaussian noise of deviation 0.2%, and 0.2% plus 2% outliers;
+// a summary of closed/genus per method ends the run.
+//
 //   BenchmarkCocone [--sizes 10000,100000,1000000] [--timeout S] [--only faithful] [--noise 0.001]
+//                   [--models a.off,b.off]
 
 #include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
 #include "Common/Parallel.h"
@@ -314,12 +319,14 @@ Output Poisson(const PointList<3>& samples)
   return { mesh, {} };
 }
 
-Truth BunnyTruth(std::string& why)
+/// A closed mesh as the truth: its distance, the normal of its nearest triangle, uniform
+/// area samples (uniform noise along the normal), and its Euler characteristic.
+Truth MeshTruth(const std::string& name, const std::string& path, std::string& why)
 {
   auto mesh = std::make_shared<TriangleMesh>();
   Truth truth;
-  truth.Name = "bunny";
-  if (!faithful::testing::ReadOff(std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", *mesh, why))
+  truth.Name = name;
+  if (!faithful::testing::ReadOff(path, *mesh, why))
   {
     return truth;
   }
@@ -335,9 +342,59 @@ Truth BunnyTruth(std::string& why)
   truth.Normal = [mesh, distance, triangleNormals](const Vec3& p) { return (*triangleNormals)[distance->NearestTriangle(p)]; };
   truth.Sample = [mesh](std::size_t n, double delta) { return faithful::test::SampleMesh(*mesh, n, delta, 11); };
   truth.Dense = faithful::test::SampleMesh(*mesh, 100000, 0.0, 77);
-  truth.Euler = 2;
+  truth.Euler = faithful::AnalyzeTopology(mesh->Triangles).EulerCharacteristic;
   truth.Mesh = mesh;
   return truth;
+}
+
+Truth BunnyTruth(std::string& why)
+{
+  return MeshTruth("bunny", std::string(FAITHFUL_TEST_DATA_DIR) + "/bunny00.off", why);
+}
+
+/// The noise of a case: uniform within +-delta along the normal (the thesis's model),
+/// Gaussian of deviation delta along the normal (mesh truths), or uniform plus a fraction
+/// of outliers uniform in the bounding box grown by a tenth of its diagonal.
+enum class Noise
+{
+  Uniform,
+  Gaussian,
+  Outliers
+};
+
+PointList<3> SampleCase(const Truth& truth, std::size_t n, double delta, Noise noise, double outliers)
+{
+  if (noise == Noise::Gaussian && truth.Mesh)
+  {
+    PointList<3> normals;
+    PointList<3> samples = faithful::test::SampleMesh(*truth.Mesh, n, 0.0, 11, &normals);
+    std::mt19937_64 random(23);
+    std::normal_distribution<double> gauss(0.0, delta);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      samples[i] += gauss(random) * normals[i];
+    }
+    return samples;
+  }
+  PointList<3> samples = truth.Sample(n, delta);
+  if (noise == Noise::Outliers)
+  {
+    faithful::Box3 box;
+    for (const Vec3& p : truth.Dense)
+    {
+      box.Add(p);
+    }
+    const Vec3 grow = Vec3::Constant(0.1 * truth.Diagonal);
+    const Vec3 lo = box.Low - grow, span = box.High - box.Low + 2.0 * grow;
+    std::mt19937_64 random(29);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::size_t count = static_cast<std::size_t>(outliers * n);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      samples.push_back(lo + Vec3(unit(random) * span.x(), unit(random) * span.y(), unit(random) * span.z()));
+    }
+  }
+  return samples;
 }
 
 Truth ChainTruth()
@@ -387,6 +444,7 @@ int main(int argc, char** argv)
   unsigned timeout = 600;
   std::string only;
   double onlyNoise = 0.0; // > 0: only the cases of this noise (over the diagonal)
+  std::vector<std::string> models; // closed OFF meshes: their cases replace the default ones
   for (int i = 1; i < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
@@ -410,18 +468,61 @@ int main(int argc, char** argv)
     {
       onlyNoise = std::atof(argv[++i]);
     }
+    else if (!std::strcmp(argv[i], "--models") && i + 1 < argc)
+    {
+      std::stringstream list(argv[++i]);
+      for (std::string item; std::getline(list, item, ',');)
+      {
+        models.push_back(item);
+      }
+    }
   }
   std::printf("BenchmarkCocone: CGAL %s, %u hardware threads, timeout %u s per method\n", CGAL_VERSION_STR,
     std::thread::hardware_concurrency(), timeout);
   std::string why;
   std::vector<Truth> truths;
-  truths.push_back(BunnyTruth(why));
-  if (!why.empty())
+  truths.reserve(models.size() + 2); // the cases point into it
+  struct Case
   {
-    std::printf("cannot read the bunny: %s\n", why.c_str());
-    return 1;
+    Truth* Shape;
+    double Relative; ///< noise over the diagonal
+    Noise Kind;
+    double OutlierFraction;
+  };
+  std::vector<Case> cases;
+  if (models.empty())
+  {
+    truths.push_back(BunnyTruth(why));
+    if (!why.empty())
+    {
+      std::printf("cannot read the bunny: %s\n", why.c_str());
+      return 1;
+    }
+    truths.push_back(ChainTruth());
+    // (shape, noise over the diagonal): the bunny at 0.05% (the "reach" line's bound does
+    // not exclude the thesis's delta <= lfs / 10 at its ears), 0.1% and 0.25% (beyond it
+    // there), the genus-2 chain at the largest noise of the tests.
+    cases = { { &truths[0], 0.0005, Noise::Uniform, 0.0 }, { &truths[0], 0.001, Noise::Uniform, 0.0 },
+      { &truths[0], 0.0025, Noise::Uniform, 0.0 }, { &truths[1], 0.005, Noise::Uniform, 0.0 } };
   }
-  truths.push_back(ChainTruth());
+  for (const std::string& path : models)
+  {
+    const std::string name = path.substr(path.find_last_of('/') + 1);
+    truths.push_back(MeshTruth(name.substr(0, name.rfind('.')), path, why));
+    if (!why.empty())
+    {
+      std::printf("cannot read %s: %s\n", path.c_str(), why.c_str());
+      return 1;
+    }
+    // Beyond the thesis's model: uniform noise 0.2% and 0.5% of the diagonal, Gaussian of
+    // deviation 0.2%, and 0.2% with 2% outliers in the grown bounding box.
+    Truth* truth = &truths.back();
+    for (const Case c : { Case{ truth, 0.002, Noise::Uniform, 0.0 }, Case{ truth, 0.005, Noise::Uniform, 0.0 },
+           Case{ truth, 0.002, Noise::Gaussian, 0.0 }, Case{ truth, 0.002, Noise::Outliers, 0.02 } })
+    {
+      cases.push_back(c);
+    }
+  }
   struct Method
   {
     const char* Name;
@@ -429,14 +530,13 @@ int main(int argc, char** argv)
   };
   const Method methods[] = { { "faithful", Faithful }, { "jet+AF", JetAdvancingFront },
     { "scale-space", ScaleSpace }, { "Poisson", Poisson } };
-  // (shape, noise over the diagonal): the bunny at 0.05% (the "reach" line's bound does
-  // not exclude the thesis's delta <= lfs / 10 at its ears), 0.1% and 0.25% (beyond it
-  // there), the genus-2 chain at the largest noise of the tests.
-  const std::pair<Truth*, double> cases[] = { { &truths[0], 0.0005 }, { &truths[0], 0.001 },
-    { &truths[0], 0.0025 }, { &truths[1], 0.005 } };
+  // The summary: of every case and method, closed and the genus against the truth's.
+  std::vector<std::string> summary;
   bool anyCase = false;
-  for (const auto& [truthPointer, relative] : cases)
+  for (const Case& c : cases)
   {
+    Truth* truthPointer = c.Shape;
+    const double relative = c.Relative;
     if (onlyNoise > 0.0 && std::abs(relative - onlyNoise) > 1e-9)
     {
       continue;
@@ -450,9 +550,15 @@ int main(int argc, char** argv)
     const Truth& truth = *truthPointer;
     for (const std::size_t n : sizes)
     {
-      const PointList<3> samples = truth.Sample(n, relative * truth.Diagonal);
-      std::printf("\n%s (true chi %ld), n = %zu, uniform noise delta = %.2f%% of the diagonal\n", truth.Name.c_str(),
-        truth.Euler, n, 100.0 * relative);
+      const PointList<3> samples = SampleCase(truth, n, relative * truth.Diagonal, c.Kind, c.OutlierFraction);
+      const char* kind = c.Kind == Noise::Gaussian ? "Gaussian noise sigma" : "uniform noise delta";
+      char label[160];
+      std::snprintf(label, sizeof label, "%s n=%zu %s %.2f%%%s", truth.Name.c_str(), n,
+        c.Kind == Noise::Gaussian ? "gauss" : "unif", 100.0 * relative,
+        c.Kind == Noise::Outliers ? " +2% outliers" : "");
+      std::printf("\n%s (true chi %ld), n = %zu, %s = %.2f%% of the diagonal%s\n", truth.Name.c_str(), truth.Euler, n,
+        kind, 100.0 * relative, c.Kind == Noise::Outliers ? ", plus outliers" : "");
+      std::string line = label;
       if (truth.Thinnest > 0.0)
       {
         // The thesis's lemmas assume delta <= 1/10 in feature-size units; Cocone needs a
@@ -483,8 +589,28 @@ int main(int argc, char** argv)
           return r;
         });
         PrintRow(method.Name, report);
+        // closed and right genus "ok", else closed?/genus, then Hausdorff over the diagonal
+        char cell[64];
+        const long genus = static_cast<long>(report.Components) - report.Euler / 2;
+        const bool right = report.Closed && report.Euler == truth.Euler && report.Components == 1;
+        if (report.Error[0])
+        {
+          std::snprintf(cell, sizeof cell, " | %-11s %-14s", method.Name, "failed");
+        }
+        else
+        {
+          std::snprintf(cell, sizeof cell, " | %-11s %-4s %s g%ld H%.4f", method.Name, right ? "ok" : "BAD",
+            report.Closed ? "closed" : "open  ", genus, report.Hausdorff);
+        }
+        line += cell;
       }
+      summary.push_back(line);
     }
+  }
+  std::printf("\nsummary (ok: one closed component with the truth's chi; g: components - chi/2; H: Hausdorff/diag)\n");
+  for (const std::string& line : summary)
+  {
+    std::printf("%s\n", line.c_str());
   }
   if (!anyCase)
   {

@@ -31,6 +31,15 @@ double SampleDiagonal(const PointList<3>& points)
   return box.Diagonal();
 }
 
+/// The defaults with the thesis's extraction and its repairs instead of the watertight
+/// labelling: what the repair tests below exercise.
+SurfaceReconstructionParameters RepairedExtraction()
+{
+  SurfaceReconstructionParameters parameters;
+  parameters.Watertight = false;
+  return parameters;
+}
+
 /// The thesis's model at noise `relative` times the diagonal of the shape.
 test::SurfaceSample ThesisSample(const test::ImplicitShape& shape, std::size_t n, double relative,
   unsigned seed = 3, test::NoiseKind kind = test::NoiseKind::Uniform, double outliers = 0.0)
@@ -577,11 +586,11 @@ TEST(SurfaceReconstruction, OpenSurfaceGivesAWarning)
     }
     return inside;
   };
-  SurfaceReconstructionParameters parameters;
+  SurfaceReconstructionParameters parameters = RepairedExtraction();
   parameters.RepairSurface = false;
   const SurfaceReconstructionResult plain = ReconstructSurface(half, parameters);
   ASSERT_GT(capTriangles(plain.Surface), 0u) << "the walk no longer caps the rim";
-  const SurfaceReconstructionResult result = ReconstructSurface(half, SurfaceReconstructionParameters{});
+  const SurfaceReconstructionResult result = ReconstructSurface(half, RepairedExtraction());
   EXPECT_FALSE(result.Topology.IsClosedManifold());
   EXPECT_GT(result.Topology.BoundaryEdges, 0u);
   EXPECT_EQ(result.Topology.NonManifoldEdges, 0u);
@@ -611,11 +620,11 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   ASSERT_FALSE(bunny.Triangles.empty());
   const double diagonal = SampleDiagonal(bunny.Points);
   const PointList<3> samples = test::SampleMesh(bunny, 10000, 0.001 * diagonal, 11);
-  SurfaceReconstructionParameters parameters;
+  SurfaceReconstructionParameters parameters = RepairedExtraction();
   parameters.RepairSurface = false;
   const SurfaceReconstructionResult plain = ReconstructSurface(samples, parameters);
   ASSERT_GT(plain.Topology.NonManifoldEdges, 0u) << "the case no longer needs the repair";
-  const SurfaceReconstructionResult result = ReconstructSurface(samples, SurfaceReconstructionParameters{});
+  const SurfaceReconstructionResult result = ReconstructSurface(samples, RepairedExtraction());
   EXPECT_EQ(result.Topology.NonManifoldEdges, 0u);
   EXPECT_EQ(result.Topology.NonManifoldVertices, 0u);
   EXPECT_EQ(result.Topology.Components, 1u);
@@ -630,7 +639,7 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
   // Measured: 85 crossing pairs of triangles without the repair, 7 with it (the
   // extraction's at the ears: 59 before the fit of step 7, 7 after it), and none once
   // RemoveCrossings has taken out their 13 triangles.
-  SurfaceReconstructionParameters keepCrossings;
+  SurfaceReconstructionParameters keepCrossings = RepairedExtraction();
   keepCrossings.RemoveCrossings = false;
   const SurfaceReconstructionResult crossing = ReconstructSurface(samples, keepCrossings);
   EXPECT_LT(4 * CountSelfIntersections(crossing.Surface, 1000), CountSelfIntersections(plain.Surface, 1000));
@@ -686,7 +695,7 @@ TEST(SurfaceReconstruction, TheSparseBunnyIsRepairedToAnOrientedManifold)
     {
       moved.push_back(scale * p + Vec3(3.0 * scale, -scale, 0.5 * scale));
     }
-    const SurfaceReconstructionResult scaled = ReconstructSurface(moved, SurfaceReconstructionParameters{});
+    const SurfaceReconstructionResult scaled = ReconstructSurface(moved, RepairedExtraction());
     EXPECT_EQ(scaled.Topology.NonManifoldEdges, 0u) << scale;
     EXPECT_EQ(scaled.Topology.NonManifoldVertices, 0u) << scale;
     EXPECT_EQ(scaled.Topology.Components, 1u) << scale;
@@ -758,7 +767,7 @@ TEST(SurfaceReconstruction, RepairSurfaceMakesASparseExtractionManifold)
   // 300 samples of a torus are too few for the walk: its output has non-manifold edges.
   // RepairSurface keeps the flattest pair at each, one component.
   const test::SurfaceSample sample = test::SampleSurface(test::Torus(), 300, 0.003, 5);
-  SurfaceReconstructionParameters parameters;
+  SurfaceReconstructionParameters parameters = RepairedExtraction();
   parameters.RepairSurface = false;
   const SurfaceReconstructionResult plain = ReconstructSurface(sample.Noisy, parameters);
   ASSERT_GT(plain.Topology.NonManifoldEdges, 0u) << "the case no longer needs the repair";

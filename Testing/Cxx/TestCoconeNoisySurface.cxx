@@ -13,6 +13,8 @@
 #include "Common/TriangleMesh.h"
 #include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
 #include "vtkCoconeNoisySurface.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -164,12 +166,13 @@ int TestCoconeNoisySurface(int, char*[])
       "bunny 1e5 samples: reconstructed at half the estimated feature size");
   }
   // The bunny at 1e4 samples: an open output whose extraction crosses itself at the ears.
-  // RemoveCrossings (default on) takes the crossing triangles out; off, they stay and are
-  // counted.
+  // With Watertight off, RemoveCrossings (default on) takes the crossing triangles out;
+  // off, they stay and are counted. (Watertight, the default, closes it: see below.)
   {
     const faithful::PointList<3> noisy = NoisyBunny(10000);
     vtkNew<vtkCoconeNoisySurface> sparse;
     sparse->SetInputData(faithful_test::PointCloud(noisy));
+    sparse->WatertightOff(); // the repairs act on the thesis's extraction only
     sparse->Update();
     const faithful::TriangleMesh removed = faithful_test::TriangleMeshOf(sparse->GetOutput());
     Check(faithful_test::FieldValue(sparse->GetOutput(), "RemovedCrossing") > 0.0, "bunny 1e4: crossing triangles removed");
@@ -181,6 +184,25 @@ int TestCoconeNoisySurface(int, char*[])
     Check(faithful_test::FieldValue(sparse->GetOutput(), "RemovedCrossing") == 0.0, "bunny 1e4, RemoveCrossings off: none removed");
     Check(faithful_test::FieldValue(sparse->GetOutput(), "SelfIntersections") > 0.0,
       "bunny 1e4, RemoveCrossings off: the crossings are counted");
+  }
+  // Watertight (default): the same bunny closed, of genus 0, embedded, with Certified.
+  {
+    const faithful::PointList<3> noisy = NoisyBunny(10000);
+    vtkNew<vtkCoconeNoisySurface> watertight;
+    watertight->SetInputData(faithful_test::PointCloud(noisy));
+    watertight->Update();
+    vtkPolyData* out = watertight->GetOutput();
+    const faithful::TriangleMesh mesh = faithful_test::TriangleMeshOf(out);
+    const faithful::MeshTopology topology = faithful::AnalyzeTopology(mesh.Triangles);
+    Check(watertight->GetWatertight() && topology.IsClosedManifold() && topology.Components == 1 &&
+        topology.EulerCharacteristic == 2,
+      "bunny 1e4, Watertight: one closed surface of genus 0");
+    Check(faithful::CountSelfIntersections(mesh) == 0 && faithful_test::FieldValue(out, "SelfIntersections") == 0.0,
+      "bunny 1e4, Watertight: no crossing");
+    vtkDataArray* certified = out->GetCellData()->GetArray("Certified");
+    const double fraction = faithful_test::FieldValue(out, "CertifiedFraction");
+    Check(certified && certified->GetNumberOfTuples() == out->GetNumberOfCells() && fraction > 0.0 && fraction < 1.0,
+      "bunny 1e4, Watertight: Certified marks some triangles, not all");
   }
   return failures == 0 ? 0 : 1;
 }

@@ -470,6 +470,17 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="Watertight"
+                         command="SetWatertight"
+                         label="Watertight"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation short_help="Output the interface of an inside/outside labelling of the Delaunay tetrahedra: closed on every input.">
+          Beyond the thesis: the output is the interface of an inside/outside labelling of the Delaunay tetrahedra of the selected centres (a minimum cut with the oriented normals as votes and the thesis's Cocone triangles as the cheapest cut, after Labatut, Pons and Keriven 2009). It keeps the thesis's triangles where the extraction has them and completes the rest, so the output is a closed, oriented 2-manifold on every input; cell data Certified marks the thesis's triangles. Repair Surface and Remove Crossings apply only when it is off. Off for the thesis's output.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="RemoveCrossings"
                          command="SetRemoveCrossings"
                          label="Remove Crossings"

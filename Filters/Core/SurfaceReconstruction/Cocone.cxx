@@ -1,12 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "SurfaceReconstruction/Cocone.h"
-#include "Common/HilbertInsertion.h"
-
-#include <CGAL/Delaunay_triangulation_3.h>
-#include <CGAL/Delaunay_triangulation_cell_base_3.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Triangulation_cell_base_with_info_3.h>
-#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include "SurfaceReconstruction/Delaunay3.h"
 
 #include <cmath>
 #include <deque>
@@ -17,32 +11,10 @@ namespace faithful
 {
 namespace
 {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
-using Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, Kernel,
-  CGAL::Delaunay_triangulation_cell_base_3<Kernel>>;
-using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
-using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
-
-Vec3 ToVec(const Kernel::Point_3& p)
-{
-  return Vec3(p.x(), p.y(), p.z());
-}
-
-/// The Delaunay triangulation of the points, each vertex knowing its index (coincident
-/// points keep one vertex).
-Delaunay Triangulate(const PointList<3>& points)
-{
-  std::vector<std::pair<Kernel::Point_3, std::uint32_t>> input;
-  input.reserve(points.size());
-  for (std::uint32_t i = 0; i < points.size(); ++i)
-  {
-    input.emplace_back(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()), i);
-  }
-  Delaunay dt;
-  InsertAlongHilbertCurve<Kernel>(dt, std::move(input));
-  return dt;
-}
+using delaunay3::Delaunay;
+using delaunay3::Kernel;
+using delaunay3::ToVec;
+using delaunay3::Triangulate;
 
 /// The normal of the hull facet of an infinite cell, pointing out of the hull: the
 /// direction of the unbounded Voronoi edge dual to that facet (not normalised).

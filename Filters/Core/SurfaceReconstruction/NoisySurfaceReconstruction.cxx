@@ -476,7 +476,77 @@ bool RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* 
 /// the topology of the repair tells). Whether it crosses, RemoveCrossingTriangles finds.
 bool CrossingsToRemove(const SurfaceReconstructionResult& result, const SurfaceReconstructionParameters& parameters)
 {
-  return parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() && !IsClosed(result);
+  return !parameters.Watertight && parameters.RemoveCrossings && parameters.RepairSurface && !result.Surface.Triangles.empty() && !IsClosed(result);
+}
+
+/// Certified (see SurfaceReconstructionResult) by looking each triangle up in the thesis's
+/// extraction; a triangle with a vertex the fit added is not found (0).
+void CertifyByLookup(SurfaceReconstructionResult& result)
+{
+  result.Certified.assign(result.Surface.Triangles.size(), 0);
+  for (std::size_t t = 0; t < result.Surface.Triangles.size(); ++t)
+  {
+    Triangle byCenter;
+    bool centres = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      byCenter[k] = result.SurfaceCenter[result.Surface.Triangles[t][k]];
+      centres = centres && byCenter[k] != FitVertex::NewVertex;
+    }
+    std::sort(byCenter.begin(), byCenter.end());
+    result.Certified[t] = centres &&
+      std::binary_search(result.ThesisTriangles.begin(), result.ThesisTriangles.end(), byCenter);
+  }
+}
+
+/// The labelling's surface is embedded before the fit, whose moves can make it cross
+/// itself where it is thinner than the fit's neighbourhoods: the vertices of crossing
+/// triangles are put back (UnfitVertices) until nothing crosses. Each round puts back at
+/// least one vertex, and a surface with every vertex back is the embedded one, subdivided
+/// in its planes: the loop ends. Returns the number of vertices put back.
+std::size_t UndoCrossingFits(TriangleMesh& surface, const FitTrace& trace)
+{
+  std::size_t total = 0;
+  for (std::size_t round = 0; round <= surface.Points.size(); ++round)
+  {
+    const std::vector<char> crossing = CrossingTriangles(surface, surface.Triangles.size());
+    std::vector<std::uint32_t> which;
+    for (std::size_t t = 0; t < crossing.size(); ++t)
+    {
+      if (crossing[t])
+      {
+        which.insert(which.end(), surface.Triangles[t].begin(), surface.Triangles[t].end());
+      }
+    }
+    if (which.empty())
+    {
+      break;
+    }
+    const std::size_t moved = UnfitVertices(surface, trace, which);
+    total += moved;
+    if (moved == 0)
+    {
+      break; // (cannot happen on an embedded input; a bound all the same)
+    }
+  }
+  return total;
+}
+
+/// The warning of a watertight output that the labelling had to complete in part: the
+/// share of completed triangles, and what that means.
+void WarnOfCompletion(SurfaceReconstructionResult& result)
+{
+  const std::size_t total = result.Certified.size();
+  const std::size_t certified = static_cast<std::size_t>(std::count(result.Certified.begin(), result.Certified.end(), 1));
+  if (total == 0 || 10 * (total - certified) <= total)
+  {
+    return; // at most a tenth completed: small holes of the extraction, not worth a word
+  }
+  const long percent = std::lround(100.0 * static_cast<double>(total - certified) / total);
+  result.Warnings.push_back(std::to_string(percent) +
+    "% of the output triangles were completed by the inside/outside labelling, not extracted by the thesis's "
+    "Cocone (cell data Certified = 0): the sample is too sparse or too noisy there for the feature size, and "
+    "the surface there is the best closed one the samples support");
 }
 
 /// The warning of an output that is not a closed, consistently oriented 2-manifold.
@@ -726,6 +796,43 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
     }
   }
 
+  result.ThesisClosed = !triangles.empty() && AnalyzeTopology(triangles).IsClosedManifold() &&
+    result.Cocone.OrientationConflicts == 0;
+  for (const Triangle& t : triangles)
+  {
+    Triangle byCenter{ centerOf[t[0]], centerOf[t[1]], centerOf[t[2]] };
+    std::sort(byCenter.begin(), byCenter.end());
+    result.ThesisTriangles.push_back(byCenter);
+  }
+  std::sort(result.ThesisTriangles.begin(), result.ThesisTriangles.end());
+  // A closed extraction is the thesis's surface as it is; only an open one is completed.
+  if (parameters.Watertight && !result.ThesisClosed)
+  {
+    const double labelBegin = coconeBegin + 0.9 * (1.0 - coconeBegin);
+    result.Labelling = LabelDelaunayTetrahedra(points, normals, triangles, parameters.Labelling,
+      [&](double f) { return !progress || progress(labelBegin + (1.0 - labelBegin) * f); });
+    triangles = std::move(result.Labelling.Triangles);
+    result.Labelling.Triangles = {};
+    result.Labelling.FromThesis = {};
+    result.Cocone.OrientationConflicts = 0; // the interface of a labelling has none
+    result.OutlierCount += result.Labelling.DroppedVertices; // centres only small bubbles held
+    if (result.Labelling.PinchedVertices + result.Labelling.PinchedEdges > 0)
+    {
+      // A pinch the relabelling left: the vertex split, a copy per fan (the copies
+      // coincide; nothing crosses). No open piece exists to be dropped.
+      TriangleMesh pinched{ std::move(points), std::move(triangles) };
+      std::vector<std::uint32_t> copyOf;
+      const std::size_t before = pinched.Points.size();
+      MakeManifold(pinched, copyOf, 0);
+      for (std::size_t v = before; v < pinched.Points.size(); ++v)
+      {
+        centerOf.push_back(centerOf[copyOf[v - before]]);
+      }
+      points = std::move(pinched.Points);
+      triangles = std::move(pinched.Triangles);
+    }
+  }
+
   // Keep the vertices the triangles use; orient each estimated normal like the mesh.
   result.Surface.Points = std::move(points);
   result.Surface.Triangles = std::move(triangles);
@@ -803,10 +910,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   SurfaceReconstructionResult result =
     ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, unit, progress, begin, estimated ? split : 1.0);
   result.FeatureSizeEstimated = estimated;
-  if (estimated && !IsClosed(result))
+  // (Watertight: the thesis's extraction before completion decides, as without it.)
+  if (estimated && !result.ThesisClosed)
   {
     SurfaceReconstructionResult retry = ReconstructAtUnit(samples, fitTree ? &*fitTree : nullptr, parameters, 0.5 * unit, progress, split, 1.0);
-    if (IsClosed(retry) && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
+    if (retry.ThesisClosed && LongestEdge(retry.Surface) <= 2.0 * retry.FeatureSize)
     {
       retry.FeatureSizeEstimated = true;
       retry.Warnings.insert(retry.Warnings.begin(), "the estimated feature size " + std::to_string(unit) +
@@ -816,10 +924,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   }
   // The repair comes last, on the result of the unit finally used: a unit that is too
   // coarse must leave its holes open for the retry to see them.
-  if (parameters.RepairSurface && !result.Surface.Triangles.empty())
+  if (parameters.RepairSurface && !parameters.Watertight && !result.Surface.Triangles.empty())
   {
     RepairSurface(result, samples, fitTree ? &*fitTree : nullptr, parameters);
   }
+  CertifyByLookup(result);
   if (fit && !result.Surface.Triangles.empty())
   {
     std::vector<FitVertex> vertices;
@@ -833,8 +942,19 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     {
       fitParameters.LongestSplitEdge = std::max(fitParameters.LongestSplitEdge, 2.0);
     }
+    FitTrace trace;
     FitSurfaceToSamples(samples, *fitTree, result.Surface, vertices, fittedNormals, fitParameters, outerProgress,
-      reconstructionEnd, 1.0);
+      reconstructionEnd, 1.0, &trace);
+    std::vector<char> certified(trace.SourceTriangle.size());
+    for (std::size_t t = 0; t < trace.SourceTriangle.size(); ++t)
+    {
+      certified[t] = result.Certified[trace.SourceTriangle[t]];
+    }
+    result.Certified = std::move(certified);
+    if (parameters.Watertight)
+    {
+      result.UnfittedVertices = UndoCrossingFits(result.Surface, trace);
+    }
     result.SurfaceCenter.resize(vertices.size());
     for (std::size_t v = 0; v < vertices.size(); ++v)
     {
@@ -842,9 +962,9 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
     }
     // Before the normals: the triangles' part of a vertex normal is taken from the
     // triangles that stay.
-    if (CrossingsToRemove(result, parameters))
+    if (CrossingsToRemove(result, parameters) && RemoveCrossingTriangles(result, &fittedNormals))
     {
-      RemoveCrossingTriangles(result, &fittedNormals);
+      CertifyByLookup(result);
     }
     // Point normals: the mean of the fitted surface's and the triangles' where the vertex
     // was fitted, the triangles' elsewhere. Mean errors measured (fitted / triangles /
@@ -865,6 +985,11 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   else if (CrossingsToRemove(result, parameters) && RemoveCrossingTriangles(result, nullptr))
   {
     result.SurfaceNormals = VertexNormals(result.Surface); // no fit: the triangles' normals alone
+    CertifyByLookup(result);
+  }
+  if (parameters.Watertight)
+  {
+    WarnOfCompletion(result);
   }
   // Once, from the output's topology: the repair, the fit's subdivision (which splits
   // boundary edges too) and the removal of crossings change it.

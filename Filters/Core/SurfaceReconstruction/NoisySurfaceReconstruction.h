@@ -13,6 +13,7 @@
 #include "CenterPoints/CenterPointEstimator.h"
 #include "Common/TriangleMesh.h"
 #include "SurfaceReconstruction/Cocone.h"
+#include "SurfaceReconstruction/DelaunayLabelling.h"
 #include "SurfaceReconstruction/SampleFit.h"
 
 #include <string>
@@ -63,6 +64,16 @@ struct SurfaceReconstructionParameters
   /// the rim of an open sample and a loop around a handle (its patch crosses the handle's
   /// inside) are not, and stay open.
   bool RepairSurface = true;
+  /// Beyond the thesis: an extraction that is not a closed 2-manifold is replaced by the
+  /// interface of an inside/outside labelling of the Delaunay tetrahedra of the selected
+  /// centres (DelaunayLabelling.h), which keeps the thesis's triangles where the
+  /// extraction has them and completes the rest, so that the output is a closed, oriented
+  /// 2-manifold on every input, embedded (the fit's moves that would make it cross itself
+  /// are undone). A closed extraction is kept as it is. RepairSurface and RemoveCrossings
+  /// then have nothing to repair and do not run. false: the thesis's extraction, repaired
+  /// as those two say.
+  bool Watertight = true;
+  DelaunayLabellingParameters Labelling;
   /// Beyond the thesis, with RepairSurface: an output that is not closed (the sample is too sparse at a thin
   /// part, whose sheets the extraction then crosses: the bunny's ears at 1e4 samples) has
   /// the triangles of its crossing pairs removed, and is made a 2-manifold again, so that
@@ -103,6 +114,17 @@ struct SurfaceReconstructionResult
   /// subdivision of the fit.
   std::vector<std::uint32_t> SurfaceCenter;
   CoconeReport Cocone;
+  /// Of each output triangle: 1 when it is (or was split by the fit from) a triangle of
+  /// the thesis's Cocone extraction (marked by the cocones of its three vertices, kept by
+  /// the sharp-edge deletion), 0 where the labelling or the repair completed the surface.
+  std::vector<char> Certified;
+  /// The thesis's extraction, by centre indices (sorted triples), and whether it was a
+  /// closed 2-manifold before any completion or repair.
+  std::vector<Triangle> ThesisTriangles;
+  bool ThesisClosed = false;
+  /// Of the labelling (Watertight): tetrahedra, those inside, relabelled to undo pinches,
+  /// and normals oriented by propagation.
+  DelaunayLabellingResult Labelling;
   MeshTopology Topology;
   double FeatureSize = 0.0;
   bool FeatureSizeEstimated = false;
@@ -116,6 +138,8 @@ struct SurfaceReconstructionResult
   /// Triangles removed by RemoveCrossings: those of crossing pairs, and the fans and small
   /// pieces MakeManifold then removed.
   std::size_t RemovedCrossing = 0;
+  /// Watertight: vertices the fit had moved into a crossing, put back where they were.
+  std::size_t UnfittedVertices = 0;
   std::vector<std::string> Warnings;
 };
 

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <numeric>
 #include <array>
 #include <cmath>
 
@@ -179,8 +180,9 @@ HeightFit FitHeight(const PointList<3>& samples, const KdTree<3>& tree, const Ve
 /// conformity (an edge is split for both its triangles): 3 split edges give 4 triangles,
 /// 2 give 3 (the quad left cut along its shorter diagonal), 1 gives 2.
 std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vector<EdgeIndex::EdgeKey>& keys,
-  const std::vector<std::uint32_t>& midpoint)
+  const std::vector<std::uint32_t>& midpoint, std::vector<std::uint32_t>* sourceTriangle)
 {
+  std::vector<std::uint32_t> source;
   constexpr std::uint32_t none = ~std::uint32_t(0);
   auto middle = [&](std::uint32_t a, std::uint32_t b) {
     return midpoint[std::lower_bound(keys.begin(), keys.end(), EdgeIndex::Key(a, b)) - keys.begin()];
@@ -189,6 +191,14 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
   split.reserve(2 * surface.Triangles.size());
   for (const Triangle& t : surface.Triangles)
   {
+    // Each triangle pushed for t comes from t's source.
+    struct SourceNote
+    {
+      std::vector<Triangle>& Split;
+      std::vector<std::uint32_t>& Source;
+      std::uint32_t Of;
+      ~SourceNote() { Source.resize(Split.size(), Of); }
+    } note{ split, source, sourceTriangle ? (*sourceTriangle)[&t - surface.Triangles.data()] : 0u };
     // m[i]: the midpoint of edge (t[i], t[i + 1]).
     const std::array<std::uint32_t, 3> m{ middle(t[0], t[1]), middle(t[1], t[2]), middle(t[2], t[0]) };
     const int count = (m[0] != none) + (m[1] != none) + (m[2] != none);
@@ -233,6 +243,10 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
       split.push_back({ m0, m1, v2 });
     }
   }
+  if (sourceTriangle)
+  {
+    *sourceTriangle = std::move(source);
+  }
   return split;
 }
 } // namespace
@@ -264,8 +278,16 @@ void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree
 
 void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, TriangleMesh& surface,
   std::vector<FitVertex>& vertices, PointList<3>& normals, const SampleFitParameters& parameters,
-  const ProgressCallback& progress, double progressBegin, double progressEnd)
+  const ProgressCallback& progress, double progressBegin, double progressEnd, FitTrace* trace)
 {
+  std::vector<std::uint32_t>* sourceTriangle = trace ? &trace->SourceTriangle : nullptr;
+  if (trace)
+  {
+    trace->Before = surface.Points;
+    trace->SplitEdge.clear();
+    trace->SourceTriangle.resize(surface.Triangles.size());
+    std::iota(trace->SourceTriangle.begin(), trace->SourceTriangle.end(), 0u);
+  }
   normals.assign(surface.Points.size(), Vec3::Zero());
   if (surface.Triangles.empty())
   {
@@ -348,6 +370,11 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
         continue;
       }
       midpoint[e] = static_cast<std::uint32_t>(surface.Points.size());
+      if (trace)
+      {
+        const auto [a, b] = EdgeIndex::Ends(keys[e]);
+        trace->SplitEdge.push_back({ a, b });
+      }
       surface.Points.push_back(fitted[e]);
       normals.push_back(fittedNormal[e]);
       vertices.push_back(midpoints[e]);
@@ -356,7 +383,49 @@ void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTre
     {
       break; // nothing sags: later levels would see the same mesh
     }
-    surface.Triangles = SplitTriangles(surface, keys, midpoint);
+    surface.Triangles = SplitTriangles(surface, keys, midpoint, sourceTriangle);
   }
+}
+
+std::size_t UnfitVertices(TriangleMesh& surface, const FitTrace& trace, const std::vector<std::uint32_t>& which)
+{
+  const std::size_t inputs = trace.Before.size();
+  std::vector<char> back(surface.Points.size(), 0);
+  std::size_t moved = 0;
+  // Explicit stack: an added vertex's ends go back before it.
+  std::vector<std::pair<std::uint32_t, bool>> stack;
+  for (const std::uint32_t start : which)
+  {
+    stack.assign(1, { start, false });
+    while (!stack.empty())
+    {
+      const auto [v, endsDone] = stack.back();
+      stack.pop_back();
+      if (back[v])
+      {
+        continue;
+      }
+      if (v < inputs)
+      {
+        moved += surface.Points[v] != trace.Before[v];
+        surface.Points[v] = trace.Before[v];
+        back[v] = 1;
+        continue;
+      }
+      const std::array<std::uint32_t, 2>& ends = trace.SplitEdge[v - inputs];
+      if (!endsDone)
+      {
+        stack.push_back({ v, true });
+        stack.push_back({ ends[0], false });
+        stack.push_back({ ends[1], false });
+        continue;
+      }
+      const Vec3 middle = 0.5 * (surface.Points[ends[0]] + surface.Points[ends[1]]);
+      moved += surface.Points[v] != middle;
+      surface.Points[v] = middle;
+      back[v] = 1;
+    }
+  }
+  return moved;
 }
 } // namespace faithful

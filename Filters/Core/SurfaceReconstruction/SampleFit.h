@@ -20,6 +20,7 @@
 #include "Common/Geometry.h"
 #include "Common/TriangleMesh.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -100,9 +101,28 @@ void FitPointsToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree
 
 /// Fits `surface` to the samples in place (points, triangles, and `vertices` parallel to
 /// the points); `normals` receives, parallel to the points, the fitted surface's unit
-/// normal at each fitted vertex (oriented like the mesh), zero where no fit was made.
-/// Throws Aborted when progress returns false.
+/// normal at each fitted vertex (oriented like the mesh), zero where no fit was made;
+/// `trace` (if given) receives what undoes the fit (FitTrace). Throws Aborted when
+/// progress returns false.
+struct FitTrace;
 void FitSurfaceToSamples(const PointList<3>& samples, const KdTree<3>& sampleTree, TriangleMesh& surface,
   std::vector<FitVertex>& vertices, PointList<3>& normals, const SampleFitParameters& parameters,
-  const ProgressCallback& progress = nullptr, double progressBegin = 0.0, double progressEnd = 1.0);
+  const ProgressCallback& progress = nullptr, double progressBegin = 0.0, double progressEnd = 1.0,
+  FitTrace* trace = nullptr);
+
+/// What FitSurfaceToSamples did: the input vertices' positions before it, the edge each
+/// added vertex split (its ends, added vertices possibly), and the input triangle each
+/// output triangle was split from.
+struct FitTrace
+{
+  PointList<3> Before;
+  std::vector<std::array<std::uint32_t, 2>> SplitEdge; ///< of vertex Before.size() + k
+  std::vector<std::uint32_t> SourceTriangle;
+};
+
+/// Puts the given vertices of a fitted surface back where they were before the fit: an
+/// input vertex at its old position, an added vertex at the midpoint of its edge's ends,
+/// which are put back first. Once every vertex of a triangle is back, the triangle lies
+/// in the plane of the input triangle it was split from. Returns how many moved.
+std::size_t UnfitVertices(TriangleMesh& surface, const FitTrace& trace, const std::vector<std::uint32_t>& which);
 } // namespace faithful
