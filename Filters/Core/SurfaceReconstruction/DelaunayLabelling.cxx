@@ -393,15 +393,10 @@ private:
 };
 
 /// Relabels until the interface is a 2-manifold; returns the number of relabellings.
-std::size_t RepairPinches(const Delaunay& dt, std::size_t pointCount, std::vector<char>& label,
-  const std::vector<char>& finite, const ProgressCallback& progress)
+std::size_t RepairPinchesOnce(const Delaunay& dt, std::size_t pointCount, std::vector<char>& label,
+  const std::vector<char>& finite, std::vector<Vertex> candidates, const ProgressCallback& progress)
 {
   Labelling labels(dt, label);
-  std::vector<Vertex> candidates;
-  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
-  {
-    candidates.push_back(v);
-  }
   std::vector<std::size_t> queued(pointCount, 0); // the round that last queued the vertex, plus one
   std::size_t relabelled = 0;
   std::vector<Cell> star;
@@ -545,6 +540,54 @@ std::size_t RepairPinches(const Delaunay& dt, std::size_t pointCount, std::vecto
         candidates.push_back(v);
       }
     }
+  }
+  return relabelled;
+}
+
+/// RepairPinchesOnce from every vertex; an edge it leaves pinched (its ring frozen) has
+/// every finite tetrahedron of its ring turned inside, and the repair runs again around
+/// them, at most four times. (Filling a pinched vertex's star the same way was measured
+/// to add handles: the bunny at 10^4 samples came out of genus 2. A vertex left pinched
+/// is split by the caller instead; its copies touch.)
+std::size_t RepairPinches(const Delaunay& dt, std::size_t pointCount, std::vector<char>& label,
+  const std::vector<char>& finite, const ProgressCallback& progress)
+{
+  std::vector<Vertex> candidates;
+  for (auto v = dt.finite_vertices_begin(); v != dt.finite_vertices_end(); ++v)
+  {
+    candidates.push_back(v);
+  }
+  std::size_t relabelled = 0;
+  Labelling labels(dt, label);
+  std::vector<Cell> ring;
+  for (int pass = 0; pass < 4 && !candidates.empty(); ++pass)
+  {
+    relabelled += RepairPinchesOnce(dt, pointCount, label, finite, candidates, progress);
+    candidates.clear();
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+    {
+      if (labels.EdgeIsManifold(*e, ring))
+      {
+        continue;
+      }
+      for (const Cell& c : ring)
+      {
+        if (finite[c->info()] && label[c->info()] != Inside)
+        {
+          label[c->info()] = Inside;
+          ++relabelled;
+          for (int k = 0; k < 4; ++k)
+          {
+            if (!dt.is_infinite(c->vertex(k)))
+            {
+              candidates.push_back(c->vertex(k));
+            }
+          }
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   }
   return relabelled;
 }

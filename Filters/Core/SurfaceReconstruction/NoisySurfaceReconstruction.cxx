@@ -532,21 +532,31 @@ std::size_t UndoCrossingFits(TriangleMesh& surface, const FitTrace& trace)
   return total;
 }
 
-/// The warning of a watertight output that the labelling had to complete in part: the
-/// share of completed triangles, and what that means.
+/// The warning of a watertight output that the labelling had to complete in part: by
+/// area (a cap across the missing part of an open sample is a few large triangles), when
+/// over 2% of the output's area was completed.
 void WarnOfCompletion(SurfaceReconstructionResult& result)
 {
-  const std::size_t total = result.Certified.size();
-  const std::size_t certified = static_cast<std::size_t>(std::count(result.Certified.begin(), result.Certified.end(), 1));
-  if (total == 0 || 10 * (total - certified) <= total)
+  const TriangleMesh& surface = result.Surface;
+  double total = 0.0;
+  double completed = 0.0;
+  for (std::size_t t = 0; t < surface.Triangles.size() && t < result.Certified.size(); ++t)
   {
-    return; // at most a tenth completed: small holes of the extraction, not worth a word
+    const Triangle& tri = surface.Triangles[t];
+    const double area =
+      0.5 * (surface.Points[tri[1]] - surface.Points[tri[0]]).cross(surface.Points[tri[2]] - surface.Points[tri[0]]).norm();
+    total += area;
+    completed += result.Certified[t] ? 0.0 : area;
   }
-  const long percent = std::lround(100.0 * static_cast<double>(total - certified) / total);
+  if (!(total > 0.0) || completed <= 0.02 * total)
+  {
+    return;
+  }
+  const long percent = std::lround(100.0 * completed / total);
   result.Warnings.push_back(std::to_string(percent) +
-    "% of the output triangles were completed by the inside/outside labelling, not extracted by the thesis's "
-    "Cocone (cell data Certified = 0): the sample is too sparse or too noisy there for the feature size, and "
-    "the surface there is the best closed one the samples support");
+    "% of the output's area was completed by the inside/outside labelling, not extracted by the thesis's "
+    "Cocone (cell data Certified = 0): the sample is too sparse or too noisy there for the feature size, or "
+    "it samples an open surface, and the surface there is the best closed one the samples support");
 }
 
 /// The warning of an output that is not a closed, consistently oriented 2-manifold.
