@@ -318,6 +318,37 @@ double SurfaceArea(const TriangleMesh& mesh)
   return 0.5 * twice;
 }
 
+double TriangleArea(const PointList<3>& points, const Triangle& t)
+{
+  return 0.5 * AreaVector(points, t).norm();
+}
+
+std::vector<std::uint32_t> EdgeComponents(const std::vector<Triangle>& triangles, std::vector<char>* atBoundary)
+{
+  const EdgeIndex edges(triangles);
+  UnionFind sets(triangles.size());
+  if (atBoundary)
+  {
+    atBoundary->assign(triangles.size(), 0);
+  }
+  edges.ForEachEdge([&](EdgeKey, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
+    for (auto it = first; it < last; ++it)
+    {
+      sets.Join(first->second, it->second);
+      if (atBoundary && last - first == 1)
+      {
+        (*atBoundary)[it->second] = 1;
+      }
+    }
+  });
+  std::vector<std::uint32_t> component(triangles.size());
+  for (std::uint32_t t = 0; t < triangles.size(); ++t)
+  {
+    component[t] = sets.Find(t);
+  }
+  return component;
+}
+
 PointList<3> VertexNormals(const TriangleMesh& mesh)
 {
   PointList<3> normals(mesh.Points.size(), Vec3::Zero());
@@ -720,32 +751,19 @@ std::size_t MakeManifold(TriangleMesh& mesh, std::vector<std::uint32_t>& copyOf,
   // triangles (a closed one is kept, however small).
   if (smallestOpenComponent > 1 && !triangles.empty())
   {
-    const EdgeIndex edges(triangles);
-    UnionFind sets(triangles.size());
-    std::vector<char> open(triangles.size(), 0);
-    edges.ForEachEdge([&](EdgeKey, EdgeIndex::Iterator first, EdgeIndex::Iterator last) {
-      if (last - first == 1)
-      {
-        open[first->second] = 1;
-      }
-      for (auto it = first + 1; it < last; ++it)
-      {
-        sets.Join(first->second, it->second);
-      }
-    });
+    std::vector<char> open;
+    const std::vector<std::uint32_t> component = EdgeComponents(triangles, &open);
     std::vector<std::uint32_t> size(triangles.size(), 0);
     std::vector<char> componentOpen(triangles.size(), 0);
     for (std::uint32_t t = 0; t < triangles.size(); ++t)
     {
-      const std::uint32_t root = sets.Find(t);
-      ++size[root];
-      componentOpen[root] |= open[t];
+      ++size[component[t]];
+      componentOpen[component[t]] |= open[t];
     }
     remove.assign(triangles.size(), 0);
     for (std::uint32_t t = 0; t < triangles.size(); ++t)
     {
-      const std::uint32_t root = sets.Find(t);
-      remove[t] = componentOpen[root] && size[root] < smallestOpenComponent;
+      remove[t] = componentOpen[component[t]] && size[component[t]] < smallestOpenComponent;
     }
     RemoveTriangles(triangles, remove);
   }

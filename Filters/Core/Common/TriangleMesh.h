@@ -209,6 +209,14 @@ PointList<3> VertexNormals(const TriangleMesh& mesh);
 /// Total area of the triangles.
 double SurfaceArea(const TriangleMesh& mesh);
 
+/// Area of one triangle.
+double TriangleArea(const PointList<3>& points, const Triangle& t);
+
+/// The edge-connected components of the triangles: for each triangle its component's
+/// representative (a triangle index); `atBoundary` (if given) receives, for each triangle,
+/// whether one of its edges is a boundary edge (of that triangle alone).
+std::vector<std::uint32_t> EdgeComponents(const std::vector<Triangle>& triangles, std::vector<char>* atBoundary = nullptr);
+
 /// Number of pairs of triangles that intersect other than along their shared vertices or
 /// edge (exact predicates); stops counting at `limit`.
 std::size_t CountSelfIntersections(const TriangleMesh& mesh, std::size_t limit = 1);

@@ -13,27 +13,9 @@ namespace
 {
 using delaunay3::Delaunay;
 using delaunay3::Kernel;
+using delaunay3::OutwardHullNormal;
 using delaunay3::ToVec;
 using delaunay3::Triangulate;
-
-/// The normal of the hull facet of an infinite cell, pointing out of the hull: the
-/// direction of the unbounded Voronoi edge dual to that facet (not normalised).
-Vec3 OutwardHullNormal(const Delaunay& dt, Delaunay::Cell_handle infinite)
-{
-  const int at = infinite->index(dt.infinite_vertex());
-  std::array<Vec3, 3> f;
-  for (int j = 0, m = 0; j < 4; ++j)
-  {
-    if (j != at)
-    {
-      f[m++] = ToVec(infinite->vertex(j)->point());
-    }
-  }
-  const Vec3 outward = (f[1] - f[0]).cross(f[2] - f[0]);
-  const auto inner = infinite->neighbor(at);
-  const Vec3 far = ToVec(inner->vertex(inner->index(infinite))->point());
-  return outward.dot(far - f[0]) > 0.0 ? Vec3(-outward) : outward;
-}
 
 /// One end of a Voronoi edge: a Voronoi vertex, or the direction of an unbounded edge.
 struct VoronoiEnd

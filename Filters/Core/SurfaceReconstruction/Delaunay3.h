@@ -13,6 +13,7 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -31,6 +32,25 @@ using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, Tds>;
 inline Vec3 ToVec(const Kernel::Point_3& p)
 {
   return Vec3(p.x(), p.y(), p.z());
+}
+
+/// The normal of the hull facet of an infinite cell, pointing out of the hull: the
+/// direction of the unbounded Voronoi edge dual to that facet (not normalised).
+inline Vec3 OutwardHullNormal(const Delaunay& dt, Delaunay::Cell_handle infinite)
+{
+  const int at = infinite->index(dt.infinite_vertex());
+  std::array<Vec3, 3> f;
+  for (int j = 0, m = 0; j < 4; ++j)
+  {
+    if (j != at)
+    {
+      f[m++] = ToVec(infinite->vertex(j)->point());
+    }
+  }
+  const Vec3 outward = (f[1] - f[0]).cross(f[2] - f[0]);
+  const auto inner = infinite->neighbor(at);
+  const Vec3 far = ToVec(inner->vertex(inner->index(infinite))->point());
+  return outward.dot(far - f[0]) > 0.0 ? Vec3(-outward) : outward;
 }
 
 /// The Delaunay triangulation of the points, each vertex knowing its index (coincident

@@ -38,20 +38,9 @@ void MaxFlowError(const char* message)
   throw std::runtime_error(std::string("minimum cut: ") + message);
 }
 
-/// Union-find with path halving.
-std::uint32_t Root(std::vector<std::uint32_t>& parent, std::uint32_t i)
-{
-  while (parent[i] != i)
-  {
-    parent[i] = parent[parent[i]];
-    i = parent[i];
-  }
-  return i;
-}
-
 /// Whether each thesis triangle is to be reversed to face outwards. The extraction orients
 /// each of its edge-connected components away from that component's inside, which a closed
-/// component has and an open one (a piece left by holes) need not: a component with
+/// component has and an open one (with boundary edges: a piece left by holes) need not: a component with
 /// vertices on the convex hull is turned so that its normals there agree with the hull's
 /// outward normals (by majority), a closed one is kept, and the others are decided after
 /// the propagation (`decided` 0 for them).
@@ -59,22 +48,12 @@ std::vector<char> OrientThesisComponents(const Delaunay& dt, const PointList<3>&
   const std::vector<Triangle>& thesis, std::vector<std::uint32_t>& component, std::vector<char>& decided)
 {
   const std::size_t t = thesis.size();
-  component.resize(t);
-  std::iota(component.begin(), component.end(), 0u);
-  std::vector<char> open(t, 0);
-  const EdgeIndex edges(thesis);
-  edges.ForEachEdge([&](EdgeIndex::EdgeKey, auto begin, auto end) {
-    for (auto e = begin; e != end; ++e)
-    {
-      component[Root(component, e->second)] = Root(component, begin->second);
-      open[e->second] |= end - begin != 2;
-    }
-  });
+  std::vector<char> open;
+  component = EdgeComponents(thesis, &open);
   std::vector<double> hullVote(t, 0.0);
   std::vector<char> openComponent(t, 0);
   for (std::uint32_t i = 0; i < t; ++i)
   {
-    component[i] = Root(component, i);
     openComponent[component[i]] |= open[i];
   }
   // Hull votes: the outward normal of every hull facet against the thesis triangles at its
@@ -94,23 +73,14 @@ std::vector<char> OrientThesisComponents(const Delaunay& dt, const PointList<3>&
       continue;
     }
     const int at = c->index(dt.infinite_vertex());
-    const Delaunay::Cell_handle inner = c->neighbor(at);
-    std::array<Vec3, 3> f;
-    std::array<std::uint32_t, 3> ids;
-    for (int j = 0, k = 0; j < 4; ++j)
+    const Vec3 outward = delaunay3::OutwardHullNormal(dt, c);
+    for (int j = 0; j < 4; ++j)
     {
-      if (j != at)
+      if (j == at)
       {
-        f[k] = ToVec(c->vertex(j)->point());
-        ids[k++] = c->vertex(j)->info();
+        continue;
       }
-    }
-    Vec3 outward = (f[1] - f[0]).cross(f[2] - f[0]);
-    const Vec3 far = ToVec(inner->vertex(inner->index(c))->point());
-    outward = outward.dot(far - f[0]) > 0.0 ? Vec3(-outward) : outward;
-    for (const std::uint32_t v : ids)
-    {
-      if (const std::uint32_t i = triangleAt[v]; i != None)
+      if (const std::uint32_t i = triangleAt[c->vertex(j)->info()]; i != None)
       {
         const Triangle& tri = thesis[i];
         const Vec3 normal = (points[tri[1]] - points[tri[0]]).cross(points[tri[2]] - points[tri[0]]);
@@ -267,26 +237,18 @@ PointList<3> OrientNormals(const Delaunay& dt, const std::vector<Vertex>& vertex
 void DropSmallPieces(DelaunayLabellingResult& result, std::size_t smallest)
 {
   const std::size_t t = result.Triangles.size();
-  std::vector<std::uint32_t> piece(t);
-  std::iota(piece.begin(), piece.end(), 0u);
-  const EdgeIndex edges(result.Triangles);
-  edges.ForEachEdge([&](EdgeIndex::EdgeKey, auto begin, auto end) {
-    for (auto e = begin; e != end; ++e)
-    {
-      piece[Root(piece, e->second)] = Root(piece, begin->second);
-    }
-  });
+  const std::vector<std::uint32_t> piece = EdgeComponents(result.Triangles);
   std::vector<std::size_t> size(t, 0);
   for (std::uint32_t i = 0; i < t; ++i)
   {
-    ++size[Root(piece, i)];
+    ++size[piece[i]];
   }
   std::vector<Triangle> kept;
   std::vector<char> keptFromThesis;
   std::vector<std::uint32_t> dropped;
   for (std::uint32_t i = 0; i < t; ++i)
   {
-    const std::uint32_t root = Root(piece, i);
+    const std::uint32_t root = piece[i];
     if (size[root] >= smallest)
     {
       kept.push_back(result.Triangles[i]);

@@ -389,6 +389,26 @@ double ThicknessNearHoles(const SurfaceReconstructionResult& result, std::size_t
   return thickness[thickness.size() / 2] / spacing;
 }
 
+/// MakeManifold with the caller's per-point data kept parallel: each copy it appends of a
+/// split vertex gets its original's entry of `centers` (and of `parallel`, if given).
+/// Returns the number of triangles it removed.
+std::size_t MakeManifoldKeeping(TriangleMesh& mesh, std::vector<std::uint32_t>& centers, PointList<3>* parallel,
+  std::size_t smallestPiece)
+{
+  std::vector<std::uint32_t> copyOf;
+  const std::size_t before = mesh.Points.size();
+  const std::size_t removed = MakeManifold(mesh, copyOf, smallestPiece);
+  for (std::size_t v = before; v < mesh.Points.size(); ++v)
+  {
+    centers.push_back(centers[copyOf[v - before]]);
+    if (parallel)
+    {
+      parallel->push_back((*parallel)[copyOf[v - before]]);
+    }
+  }
+  return removed;
+}
+
 /// RemoveCrossings, on an output that is not closed: the triangles of every crossing pair
 /// removed, then MakeManifold; the copies it makes of a pinched vertex coincide with it
 /// (the fit has run), so the fans that touch there cross too and go in the next round,
@@ -423,17 +443,7 @@ bool RemoveCrossingTriangles(SurfaceReconstructionResult& result, PointList<3>* 
       break;
     }
     removed += cut;
-    std::vector<std::uint32_t> copyOf;
-    const std::size_t before = surface.Points.size();
-    removed += MakeManifold(surface, copyOf, smallestPiece);
-    for (std::size_t v = before; v < surface.Points.size(); ++v)
-    {
-      result.SurfaceCenter.push_back(result.SurfaceCenter[copyOf[v - before]]);
-      if (parallel)
-      {
-        parallel->push_back((*parallel)[copyOf[v - before]]);
-      }
-    }
+    removed += MakeManifoldKeeping(surface, result.SurfaceCenter, parallel, smallestPiece);
   }
   if (2 * removed >= original.Triangles.size())
   {
@@ -542,9 +552,7 @@ void WarnOfCompletion(SurfaceReconstructionResult& result)
   double completed = 0.0;
   for (std::size_t t = 0; t < surface.Triangles.size() && t < result.Certified.size(); ++t)
   {
-    const Triangle& tri = surface.Triangles[t];
-    const double area =
-      0.5 * (surface.Points[tri[1]] - surface.Points[tri[0]]).cross(surface.Points[tri[2]] - surface.Points[tri[0]]).norm();
+    const double area = TriangleArea(surface.Points, surface.Triangles[t]);
     total += area;
     completed += result.Certified[t] ? 0.0 : area;
   }
@@ -671,18 +679,7 @@ void RepairSurface(SurfaceReconstructionResult& result, const PointList<3>& samp
   // Debris of the repair: open pieces of under 20 triangles (a closed piece of a surface
   // whose feature size is the unit has far more).
   constexpr std::size_t smallestPiece = 20;
-  std::vector<std::uint32_t> copyOf;
-  auto makeManifold = [&] {
-    const std::size_t before = surface.Points.size();
-    const std::size_t removed = MakeManifold(surface, copyOf, smallestPiece);
-    for (std::size_t v = before; v < surface.Points.size(); ++v)
-    {
-      const std::uint32_t center = result.SurfaceCenter[copyOf[v - before]];
-      result.SurfaceCenter.push_back(center);
-    }
-    copyOf.clear();
-    return removed;
-  };
+  auto makeManifold = [&] { return MakeManifoldKeeping(surface, result.SurfaceCenter, nullptr, smallestPiece); };
   result.Cocone.RemovedNonManifold = makeManifold();
   // A fill can meet another at a vertex or a chord (two holes sharing vertices): the
   // repair then opens a smaller hole, closed in the next round.
@@ -829,15 +826,9 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
     if (result.Labelling.PinchedVertices + result.Labelling.PinchedEdges > 0)
     {
       // A pinch the relabelling left: the vertex split, a copy per fan (the copies
-      // coincide; nothing crosses). No open piece exists to be dropped.
+      // coincide, so the fans touch there). No open piece exists to be dropped.
       TriangleMesh pinched{ std::move(points), std::move(triangles) };
-      std::vector<std::uint32_t> copyOf;
-      const std::size_t before = pinched.Points.size();
-      MakeManifold(pinched, copyOf, 0);
-      for (std::size_t v = before; v < pinched.Points.size(); ++v)
-      {
-        centerOf.push_back(centerOf[copyOf[v - before]]);
-      }
+      MakeManifoldKeeping(pinched, centerOf, nullptr, 0);
       points = std::move(pinched.Points);
       triangles = std::move(pinched.Triangles);
     }

@@ -189,23 +189,15 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
   };
   std::vector<Triangle> split;
   split.reserve(2 * surface.Triangles.size());
-  for (const Triangle& t : surface.Triangles)
-  {
-    // Each triangle pushed for t comes from t's source.
-    struct SourceNote
-    {
-      std::vector<Triangle>& Split;
-      std::vector<std::uint32_t>& Source;
-      std::uint32_t Of;
-      ~SourceNote() { Source.resize(Split.size(), Of); }
-    } note{ split, source, sourceTriangle ? (*sourceTriangle)[&t - surface.Triangles.data()] : 0u };
+  // The triangles for t, pushed onto split.
+  auto splitOne = [&](const Triangle& t) {
     // m[i]: the midpoint of edge (t[i], t[i + 1]).
     const std::array<std::uint32_t, 3> m{ middle(t[0], t[1]), middle(t[1], t[2]), middle(t[2], t[0]) };
     const int count = (m[0] != none) + (m[1] != none) + (m[2] != none);
     if (count == 0)
     {
       split.push_back(t);
-      continue;
+      return;
     }
     if (count == 3)
     {
@@ -213,7 +205,7 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
       split.push_back({ m[0], t[1], m[1] });
       split.push_back({ m[2], m[1], t[2] });
       split.push_back({ m[0], m[1], m[2] });
-      continue;
+      return;
     }
     // Rotate (orientation kept) so that edge 0 is split and, with two, edge 2 is not.
     int r = 0;
@@ -227,7 +219,7 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
     {
       split.push_back({ v0, m0, v2 });
       split.push_back({ m0, v1, v2 });
-      continue;
+      return;
     }
     const std::uint32_t m1 = m[(r + 1) % 3];
     split.push_back({ m0, v1, m1 });
@@ -241,6 +233,14 @@ std::vector<Triangle> SplitTriangles(const TriangleMesh& surface, const std::vec
     {
       split.push_back({ v0, m0, v2 });
       split.push_back({ m0, m1, v2 });
+    }
+  };
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+  {
+    splitOne(surface.Triangles[t]);
+    if (sourceTriangle)
+    {
+      source.resize(split.size(), (*sourceTriangle)[t]); // each comes from t's source
     }
   }
   if (sourceTriangle)
