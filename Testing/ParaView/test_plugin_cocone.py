@@ -32,6 +32,10 @@ def main(argv):
     check(value("Closed") == 1.0, "not a closed manifold")
     check(value("EulerCharacteristic") == 0.0, "Euler characteristic %g, not 0" % value("EulerCharacteristic"))
     check(mesh.GetPointData().GetNormals() is not None, "no point normals")
+    check(surface.Watertight == 1, "Watertight is not on by default")
+    certified = mesh.GetCellData().GetArray("Certified")
+    check(certified is not None and certified.GetNumberOfTuples() == mesh.GetNumberOfPolys(),
+          "no Certified cell data of one value per triangle")
     surface.UpdatePipeline()
     centers = servermanager.Fetch(surface, idx=1)
     for name in ("EstimatedNormal", "CylinderHeight", "Selected", "SourceSampleId"):
