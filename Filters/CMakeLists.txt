@@ -7,6 +7,8 @@ set(classes
 
 vtk_module_add_module(Faithful::Filters
   CLASSES ${classes}
+  # The NaN-refusing set macro of the filters' headers (installed, not a class).
+  NOWRAP_HEADERS vtkFaithfulSetGet.h
   # Shared by the mesh-input filters; neither wrapped nor installed.
   SOURCES vtkFaithfulFilterSupport.cxx
   PRIVATE_HEADERS vtkFaithfulFilterSupport.h)

@@ -172,6 +172,7 @@ int vtkCoconeNoisySurface::RequestData(
   AddFieldValue(surfaceOutput, "CoconeAngleUsed", vtkMath::DegreesFromRadians(result.Cocone.ThetaUsed));
   AddFieldValue(surfaceOutput, "NotConverged", static_cast<double>(result.NotConverged));
   AddFieldValue(surfaceOutput, "Outliers", static_cast<double>(result.OutlierCount));
+  AddFieldValue(surfaceOutput, "FarOutliers", static_cast<double>(result.FarOutliers.size()));
   AddFieldValue(surfaceOutput, "RemovedUnsupported", static_cast<double>(result.Cocone.RemovedUnsupported));
   AddFieldValue(surfaceOutput, "RemovedNonManifold", static_cast<double>(result.Cocone.RemovedNonManifold));
   AddFieldValue(surfaceOutput, "HolesFilled", static_cast<double>(result.Cocone.HolesFilled));

@@ -56,6 +56,7 @@
 #define vtkCoconeNoisySurface_h
 
 #include "FaithfulFiltersModule.h" // For export macro
+#include "vtkFaithfulSetGet.h"       // For vtkFaithfulSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class FAITHFULFILTERS_EXPORT vtkCoconeNoisySurface : public vtkPolyDataAlgorithm
@@ -72,13 +73,13 @@ public:
    * gives no closed surface, half of it is tried and kept if closed);
    * GetUsedFeatureSize() tells the value used.
    */
-  vtkSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkFaithfulSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(FeatureSize, double);
   ///@}
 
   ///@{
   /** initial(p) holds the ln^Omega n nearest samples (thesis: any Omega > 0). Default 2. */
-  vtkSetClampMacro(Omega, double, 0.01, 4.0);
+  vtkFaithfulSetClampMacro(Omega, double, 0.01, 4.0);
   vtkGetMacro(Omega, double);
   ///@}
 
@@ -87,31 +88,31 @@ public:
    * coarse(p) starts at r_p = radius(initial(p))^Gamma (feature-size units); the refined
    * tube has radius r_p / 4. Thesis: 0 < Gamma <= 1/8. Default 1/2 (measured).
    */
-  vtkSetClampMacro(Gamma, double, 0.01, 1.0);
+  vtkFaithfulSetClampMacro(Gamma, double, 0.01, 1.0);
   vtkGetMacro(Gamma, double);
   ///@}
 
   ///@{
   /** coarse(p) grows until radius >= Rho * slab width. Thesis: Rho >= 20. Default 3. */
-  vtkSetClampMacro(Rho, double, 1.0, 1000.0);
+  vtkFaithfulSetClampMacro(Rho, double, 1.0, 1000.0);
   vtkGetMacro(Rho, double);
   ///@}
 
   ///@{
   /** Ratio between successive radii of coarse(p) (thesis: 2). Default 1.25. */
-  vtkSetClampMacro(CoarseGrowthFactor, double, 1.01, 4.0);
+  vtkFaithfulSetClampMacro(CoarseGrowthFactor, double, 1.01, 4.0);
   vtkGetMacro(CoarseGrowthFactor, double);
   ///@}
 
   ///@{
   /** Largest radius of coarse(p), feature-size units. Default 0.5. */
-  vtkSetClampMacro(MaxCoarseRadius, double, 0.01, 100.0);
+  vtkFaithfulSetClampMacro(MaxCoarseRadius, double, 0.01, 100.0);
   vtkGetMacro(MaxCoarseRadius, double);
   ///@}
 
   ///@{
   /** Tilt range of refined(p) around the slab normal, degrees. Default 18 (pi/10). */
-  vtkSetClampMacro(MaxTiltAngle, double, 0.0, 45.0);
+  vtkFaithfulSetClampMacro(MaxTiltAngle, double, 0.0, 45.0);
   vtkGetMacro(MaxTiltAngle, double);
   ///@}
 
@@ -121,9 +122,9 @@ public:
    * exponent 1/8, scale 1. Defaults 1 and 0.3 (measured: a denser output, closer to the
    * surface, still far sparser than the noise).
    */
-  vtkSetClampMacro(PruningExponent, double, 0.05, 2.0);
+  vtkFaithfulSetClampMacro(PruningExponent, double, 0.05, 2.0);
   vtkGetMacro(PruningExponent, double);
-  vtkSetClampMacro(PruningScale, double, 0.01, 10.0);
+  vtkFaithfulSetClampMacro(PruningScale, double, 0.01, 10.0);
   vtkGetMacro(PruningScale, double);
   ///@}
 
@@ -139,7 +140,7 @@ public:
 
   ///@{
   /** Cocone's theta, degrees (thesis: 22.5 = pi/8). */
-  vtkSetClampMacro(CoconeAngle, double, 1.0, 60.0);
+  vtkFaithfulSetClampMacro(CoconeAngle, double, 1.0, 60.0);
   vtkGetMacro(CoconeAngle, double);
   ///@}
 
@@ -149,13 +150,13 @@ public:
    * centres, theta is widened in 4 steps up to this angle, degrees. Default 34.4 (0.6
    * rad); a value <= CoconeAngle keeps the thesis's single pass.
    */
-  vtkSetClampMacro(MaxCoconeAngle, double, 0.0, 60.0);
+  vtkFaithfulSetClampMacro(MaxCoconeAngle, double, 0.0, 60.0);
   vtkGetMacro(MaxCoconeAngle, double);
   ///@}
 
   ///@{
   /** Manifold extraction: an edge is sharp above this gap between triangles, degrees (270). */
-  vtkSetClampMacro(SharpEdgeAngle, double, 180.0, 360.0);
+  vtkFaithfulSetClampMacro(SharpEdgeAngle, double, 180.0, 360.0);
   vtkGetMacro(SharpEdgeAngle, double);
   ///@}
 
@@ -165,7 +166,7 @@ public:
    * fraction, and outliers are rejected. 0 (default) is the thesis's bounded noise;
    * 0.1-0.2 for Gaussian noise and outliers (README).
    */
-  vtkSetClampMacro(TrimmingFraction, double, 0.0, 0.5);
+  vtkFaithfulSetClampMacro(TrimmingFraction, double, 0.0, 0.5);
   vtkGetMacro(TrimmingFraction, double);
   ///@}
 
@@ -190,7 +191,7 @@ public:
    * chord (the chord cuts the curvature there); triangles split 1-to-2, 3 or 4.
    * Default 1; 0 for the thesis's output.
    */
-  vtkSetClampMacro(SubdivisionLevels, int, 0, 3);
+  vtkFaithfulSetClampMacro(SubdivisionLevels, int, 0, 3);
   vtkGetMacro(SubdivisionLevels, int);
   ///@}
 
@@ -239,13 +240,13 @@ public:
 
   ///@{
   /** Rounds of the feature-size estimate when FeatureSize is 0. Default 2. */
-  vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
+  vtkFaithfulSetClampMacro(FeatureSizeIterations, int, 1, 10);
   vtkGetMacro(FeatureSizeIterations, int);
   ///@}
 
   ///@{
   /** Threads for the per-sample estimation (0 = all cores). Default 0. */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkFaithfulSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 

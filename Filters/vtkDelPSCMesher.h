@@ -34,6 +34,7 @@
 #define vtkDelPSCMesher_h
 
 #include "FaithfulFiltersModule.h" // For export macro
+#include "vtkFaithfulSetGet.h"       // For vtkFaithfulSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class FAITHFULFILTERS_EXPORT vtkDelPSCMesher : public vtkPolyDataAlgorithm
@@ -45,7 +46,7 @@ public:
 
   ///@{
   /** Angle in degrees between facet normals above which an edge is sharp. Default 30. */
-  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkFaithfulSetClampMacro(FeatureAngle, double, 0.0, 180.0);
   vtkGetMacro(FeatureAngle, double);
   ///@}
 
@@ -54,13 +55,13 @@ public:
    * The input scale: the largest protecting ball and triangle size, in input units.
    * 0 (default) = 5% of the model's smallest dimension.
    */
-  vtkSetClampMacro(Lambda, double, 0.0, VTK_DOUBLE_MAX);
+  vtkFaithfulSetClampMacro(Lambda, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Lambda, double);
   ///@}
 
   ///@{
   /** Refinement stops at this many points and says so. Default 500000. */
-  vtkSetClampMacro(MaxNumberOfPoints, vtkIdType, 16, VTK_ID_MAX);
+  vtkFaithfulSetClampMacro(MaxNumberOfPoints, vtkIdType, 16, VTK_ID_MAX);
   vtkGetMacro(MaxNumberOfPoints, vtkIdType);
   ///@}
 

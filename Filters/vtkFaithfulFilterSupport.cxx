@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -35,10 +36,55 @@ std::string ToTriangleMesh(
   {
     return "the input has no polygons or triangle strips: it is not a surface mesh";
   }
-  vtkDataArray* values = cellArray.empty() ? nullptr : input->GetCellData()->GetArray(cellArray.c_str());
-  if (!cellArray.empty() && !values)
+  // Every cell's point ids exist before any filter reads them.
+  const vtkIdType pointCount = input->GetNumberOfPoints();
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
   {
-    return "the input has no cell array named '" + cellArray + "'";
+    const vtkIdType* ids = nullptr;
+    vtkIdType size = 0;
+    for (cells->InitTraversal(); cells->GetNextCell(size, ids);)
+    {
+      for (vtkIdType k = 0; k < size; ++k)
+      {
+        if (ids[k] < 0 || ids[k] >= pointCount)
+        {
+          std::ostringstream message;
+          message << "a polygon refers to point " << ids[k] << ", but the input has " << pointCount << " points";
+          return message.str();
+        }
+      }
+    }
+  }
+  vtkDataArray* values = nullptr;
+  if (!cellArray.empty())
+  {
+    vtkAbstractArray* named = input->GetCellData()->GetAbstractArray(cellArray.c_str());
+    values = vtkDataArray::SafeDownCast(named);
+    const vtkIdType cellCount = input->GetNumberOfCells();
+    std::ostringstream message;
+    if (!named)
+    {
+      message << "the input has no cell array named '" << cellArray << "'";
+    }
+    else if (!values)
+    {
+      message << "the cell array '" << cellArray << "' holds " << named->GetDataTypeAsString()
+              << " values; it must be numeric";
+    }
+    else if (values->GetNumberOfComponents() != 1)
+    {
+      message << "the cell array '" << cellArray << "' has " << values->GetNumberOfComponents()
+              << " components; it must have one";
+    }
+    else if (values->GetNumberOfTuples() != cellCount)
+    {
+      message << "the cell array '" << cellArray << "' has " << values->GetNumberOfTuples()
+              << " values for the input's " << cellCount << " cells; it must have one per cell";
+    }
+    if (!message.str().empty())
+    {
+      return message.str();
+    }
   }
   vtkNew<vtkPolyData> surfaceOnly;
   surfaceOnly->SetPoints(input->GetPoints());

@@ -165,6 +165,7 @@ int vtkLipschitzChewMesher::RequestData(
   AddFieldValue(output, "MaxSurfaceBallRadius", c.MaxSurfaceBallRadius);
   AddFieldValue(output, "PointCapReached", c.PointCapReached ? 1.0 : 0.0);
   AddFieldValue(output, "ManifoldInsertions", static_cast<double>(result.ManifoldInsertions));
+  AddFieldValue(output, "WorkBoundReached", result.WorkBoundReached ? 1.0 : 0.0);
   AddFieldValue(output, "ClosedManifold", result.Topology.IsClosedManifold() ? 1.0 : 0.0);
   AddFieldValue(output, "EulerCharacteristic", static_cast<double>(result.Topology.EulerCharacteristic));
   vtkNew<vtkStringArray> explanation;

@@ -36,6 +36,7 @@
 #define vtkLipschitzChewMesher_h
 
 #include "FaithfulFiltersModule.h" // For export macro
+#include "vtkFaithfulSetGet.h"       // For vtkFaithfulSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkImplicitFunction;
@@ -64,19 +65,19 @@ public:
    * Chew's size bound: the largest surface-Delaunay-ball radius, in input units.
    * 0 (default) = from the Lipschitz estimate (Theorem 7.1).
    */
-  vtkSetClampMacro(Epsilon, double, 0.0, VTK_DOUBLE_MAX);
+  vtkFaithfulSetClampMacro(Epsilon, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(Epsilon, double);
   ///@}
 
   ///@{
   /** Largest radius-edge ratio of an output triangle; 1 (default) = angles >= 30 degrees. */
-  vtkSetClampMacro(MaxRadiusEdgeRatio, double, 1.0, 100.0);
+  vtkFaithfulSetClampMacro(MaxRadiusEdgeRatio, double, 1.0, 100.0);
   vtkGetMacro(MaxRadiusEdgeRatio, double);
   ///@}
 
   ///@{
   /** Refinement stops at this many points and says so. Default 1e6. */
-  vtkSetClampMacro(MaxNumberOfPoints, vtkIdType, 4, VTK_ID_MAX);
+  vtkFaithfulSetClampMacro(MaxNumberOfPoints, vtkIdType, 4, VTK_ID_MAX);
   vtkGetMacro(MaxNumberOfPoints, vtkIdType);
   ///@}
 
@@ -85,7 +86,7 @@ public:
    * Spacing of the surface sample behind the Lipschitz estimate and the initial points,
    * relative to the bounding-box diagonal. Default 1/128.
    */
-  vtkSetClampMacro(RelativeSampleSpacing, double, 1e-4, 0.25);
+  vtkFaithfulSetClampMacro(RelativeSampleSpacing, double, 1e-4, 0.25);
   vtkGetMacro(RelativeSampleSpacing, double);
   ///@}
 

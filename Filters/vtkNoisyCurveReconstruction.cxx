@@ -19,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include "Common/FarOutliers.h"
 #include "Common/PlaneFit.h"
 #include "vtkFaithfulFilterSupport.h"
 #include "CurveReconstruction/NoisyCurveReconstruction.h"
@@ -32,6 +33,7 @@ vtkStandardNewMacro(vtkNoisyCurveReconstruction);
 namespace
 {
 using faithful::vtk::AddFieldValue;
+
 using faithful::vtk::NamedArray;
 
 /// Polylines through centre points: a new point per distinct centre used.
@@ -130,6 +132,22 @@ int vtkNoisyCurveReconstruction::RequestData(
     vtkErrorMacro("The input has " << notFinite << " points with NaN or infinite coordinates.");
     return 1;
   }
+  // Before the plane fit, which one sample at 1e30 would tilt; the core's ratio.
+  const double farOutlierRatio = faithful::CurveReconstructionParameters().FarOutlierRatio;
+  const std::vector<std::uint32_t> far = faithful::FindFarOutliers(points3, farOutlierRatio);
+  std::vector<std::uint32_t> kept;
+  if (!far.empty())
+  {
+    points3 = faithful::WithoutFarOutliers(points3, far, kept);
+    vtkWarningMacro(<< faithful::FarOutlierWarning(far.size(), static_cast<std::size_t>(n), farOutlierRatio)
+                    << " (field data FarOutliers).");
+    if (points3.size() < static_cast<std::size_t>(MinimumNumberOfSamples))
+    {
+      vtkErrorMacro("Only " << points3.size() << " samples are left without the far outliers; a curve needs at least "
+                            << MinimumNumberOfSamples << ".");
+      return 1;
+    }
+  }
   const faithful::PlaneFrame frame = faithful::FitPlane(points3);
   if (frame.Diagonal == 0.0)
   {
@@ -148,10 +166,10 @@ int vtkNoisyCurveReconstruction::RequestData(
       << " of the bounding-box diagonal; tolerance " << this->PlanarityTolerance << ").");
     return 1;
   }
-  faithful::PointList<2> samples(n);
+  faithful::PointList<2> samples(points3.size());
   {
     std::set<std::pair<double, double>> distinct;
-    for (vtkIdType i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < points3.size(); ++i)
     {
       samples[i] = frame.ToPlane(points3[i]);
       if (distinct.size() < static_cast<std::size_t>(MinimumNumberOfSamples))
@@ -181,22 +199,22 @@ int vtkNoisyCurveReconstruction::RequestData(
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
 
   faithful::CurveReconstructionResult result;
-  try
+  if (!faithful::vtk::RunCore(this, [&] {
+        result = faithful::ReconstructCurves(samples, parameters, [this](double fraction) {
+          this->UpdateProgress(fraction);
+          return this->GetAbortExecute() == 0;
+        });
+      }))
   {
-    result = faithful::ReconstructCurves(samples, parameters, [this](double fraction) {
-      this->UpdateProgress(fraction);
-      return this->GetAbortExecute() == 0;
-    });
-  }
-  catch (const faithful::Aborted&)
-  {
-    vtkWarningMacro("Aborted: the outputs are empty.");
     return 1;
   }
-  catch (const std::exception& e)
+  faithful::vtk::ReportWarnings(this, result.Warnings);
+  if (!kept.empty())
   {
-    vtkErrorMacro("Reconstruction failed: " << e.what());
-    return 1;
+    for (std::uint32_t& sample : result.CenterSample)
+    {
+      sample = kept[sample];
+    }
   }
   this->UsedFeatureSize = result.FeatureSize;
 
@@ -278,6 +296,17 @@ int vtkNoisyCurveReconstruction::RequestData(
     AddFieldValue(output, "NotConverged", static_cast<double>(result.NotConverged));
     AddFieldValue(output, "Junctions", static_cast<double>(result.Graph.Junctions));
     AddFieldValue(output, "OpenChains", static_cast<double>(result.Graph.OpenChains));
+    AddFieldValue(output, "FarOutliers", static_cast<double>(far.size() + result.FarOutliers.size()));
+  }
+  if (result.Curves.empty())
+  {
+    vtkWarningMacro("No curve was reconstructed: the pruning selected " << result.Pruning.Selected.size()
+      << " centre points of " << samples.size() << " samples at the feature size " << result.FeatureSize
+      << " (" << (result.FeatureSizeEstimated ? "estimated" : "given") << "; the samples span "
+      << frame.Diagonal << "). "
+      << (result.FeatureSize > 0.1 * frame.Diagonal
+             ? "The feature size is too large for these samples: set FeatureSize to 0 to estimate it, or smaller."
+             : "The samples may be too sparse or too noisy for the parameters (Rho, Omega, PruningExponent)."));
   }
   if (result.Graph.Junctions > 0 || result.Graph.OpenChains > 0)
   {

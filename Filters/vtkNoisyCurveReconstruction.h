@@ -35,6 +35,7 @@
 #define vtkNoisyCurveReconstruction_h
 
 #include "FaithfulFiltersModule.h" // For export macro
+#include "vtkFaithfulSetGet.h"       // For vtkFaithfulSetClampMacro
 #include "vtkPolyDataAlgorithm.h"
 
 class FAITHFULFILTERS_EXPORT vtkNoisyCurveReconstruction : public vtkPolyDataAlgorithm
@@ -49,7 +50,7 @@ public:
    * The length unit of the theory, the minimum local feature size, in input units.
    * 0 (default) estimates it from the data; GetUsedFeatureSize() tells the value used.
    */
-  vtkSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);
+  vtkFaithfulSetClampMacro(FeatureSize, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(FeatureSize, double);
   ///@}
 
@@ -58,7 +59,7 @@ public:
    * initial(s) is sized by the ln^(1+Omega) n nearest samples (thesis: any Omega > 0).
    * Default 1, chosen by measurement (README: smallest vertex error at n = 1e5).
    */
-  vtkSetClampMacro(Omega, double, 0.01, 4.0);
+  vtkFaithfulSetClampMacro(Omega, double, 0.01, 4.0);
   vtkGetMacro(Omega, double);
   ///@}
 
@@ -67,13 +68,13 @@ public:
    * coarse(s) grows until radius >= Rho * width of its minimum-width strip.
    * Default 5 (the thesis requires Rho >= 5).
    */
-  vtkSetClampMacro(Rho, double, 1.0, 1000.0);
+  vtkFaithfulSetClampMacro(Rho, double, 1.0, 1000.0);
   vtkGetMacro(Rho, double);
   ///@}
 
   ///@{
   /** Ratio between successive radii while coarse(s) grows. Default 1.25. */
-  vtkSetClampMacro(CoarseGrowthFactor, double, 1.01, 4.0);
+  vtkFaithfulSetClampMacro(CoarseGrowthFactor, double, 1.01, 4.0);
   vtkGetMacro(CoarseGrowthFactor, double);
   ///@}
 
@@ -83,25 +84,25 @@ public:
    * below it (noise too large for Rho) the radius with the best radius/width ratio is
    * used and the centre point is flagged CoarseConverged = 0. Default 1.
    */
-  vtkSetClampMacro(MaxCoarseRadius, double, 0.01, 100.0);
+  vtkFaithfulSetClampMacro(MaxCoarseRadius, double, 0.01, 100.0);
   vtkGetMacro(MaxCoarseRadius, double);
   ///@}
 
   ///@{
   /** Tilt range of refined(s) around the strip normal, degrees. Default 18 (pi/10). */
-  vtkSetClampMacro(MaxTiltAngle, double, 0.0, 45.0);
+  vtkFaithfulSetClampMacro(MaxTiltAngle, double, 0.0, 45.0);
   vtkGetMacro(MaxTiltAngle, double);
   ///@}
 
   ///@{
   /** Pruning radius = width^PruningExponent in feature-size units. Default 1/3. */
-  vtkSetClampMacro(PruningExponent, double, 0.05, 1.0);
+  vtkFaithfulSetClampMacro(PruningExponent, double, 0.05, 1.0);
   vtkGetMacro(PruningExponent, double);
   ///@}
 
   ///@{
   /** Rounds of the feature-size estimate when FeatureSize is 0. Default 3. */
-  vtkSetClampMacro(FeatureSizeIterations, int, 1, 10);
+  vtkFaithfulSetClampMacro(FeatureSizeIterations, int, 1, 10);
   vtkGetMacro(FeatureSizeIterations, int);
   ///@}
 
@@ -110,7 +111,7 @@ public:
    * Largest distance from the fitted plane, relative to the bounding-box diagonal, for
    * the input to count as planar. Default 1e-6.
    */
-  vtkSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
+  vtkFaithfulSetClampMacro(PlanarityTolerance, double, 0.0, 1.0);
   vtkGetMacro(PlanarityTolerance, double);
   ///@}
 
@@ -130,7 +131,7 @@ public:
 
   ///@{
   /** Threads for the per-sample estimation (0 = all cores). Default 0. */
-  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkFaithfulSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
 

@@ -4,6 +4,8 @@ add_library(FaithfulCore
   Common/Parallel.cxx
   Common/PlaneFit.cxx
   Common/HullTree2.cxx
+  Common/FarOutliers.cxx
+  Common/InputMesh.cxx
   Common/TriangleMesh.cxx
   RestrictedDelaunay/ImplicitSurfaceOracle.cxx
   RestrictedDelaunay/TriangleMeshOracle.cxx

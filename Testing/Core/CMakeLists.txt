@@ -12,6 +12,7 @@ add_executable(FaithfulCoreTests
   TestDelPSC.cxx
   TestSurfaceReconstruction.cxx
   TestWatertightSurface.cxx
+  TestInputChecks.cxx
   TestSampleFit.cxx)
 target_include_directories(FaithfulCoreTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Support")
 target_compile_definitions(FaithfulCoreTests PRIVATE "FAITHFUL_TEST_DATA_DIR=\"${FAITHFUL_TEST_DATA_DIR}\"")

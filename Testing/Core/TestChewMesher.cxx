@@ -175,12 +175,35 @@ TEST(ChewMesher, BadInput)
   ASSERT_FALSE(open.Warnings.empty());
   EXPECT_NE(open.Warnings.front().find("cut"), std::string::npos);
   EXPECT_GT(open.Topology.BoundaryEdges, 0u);
-  // An absurdly small ε: the point cap stops refinement, and says so.
-  parameters.Epsilon = 1e-5;
-  parameters.MaxNumberOfPoints = 3000;
+  // An ε that needs about twice the cap: the cap stops refinement, and says so.
+  parameters.Epsilon = 0.05;
+  parameters.MaxNumberOfPoints = 1000;
   const ChewResult capped = MeshImplicitSurface(sphere.Function, {}, sphere.Bounds, parameters, {});
   EXPECT_TRUE(capped.Certificate.PointCapReached);
-  EXPECT_LE(capped.Mesh.Points.size(), 3000u);
+  EXPECT_FALSE(capped.WorkBoundReached);
+  EXPECT_LE(capped.Mesh.Points.size(), 1000u);
+  // An absurdly small ε (over 4 times the cap): refused at once, saying what to do.
+  parameters.Epsilon = 1e-5;
+  try
+  {
+    MeshImplicitSurface(sphere.Function, {}, sphere.Bounds, parameters, {});
+    ADD_FAILURE() << "a tiny epsilon was not refused";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(e.Message.find("MaxNumberOfPoints"), std::string::npos) << e.Message;
+  }
+  // An ε beyond the surface's size: refused, saying so (not "coplanar").
+  parameters.Epsilon = 1.0;
+  try
+  {
+    MeshImplicitSurface(sphere.Function, {}, sphere.Bounds, parameters, {});
+    ADD_FAILURE() << "a huge epsilon was not refused";
+  }
+  catch (const InputError& e)
+  {
+    EXPECT_NE(e.Message.find("epsilon is too large"), std::string::npos) << e.Message;
+  }
   // Empty mesh.
   EXPECT_THROW(MeshTriangleSurface(TriangleMesh(), ChewParameters(), {}), InputError);
   // Abort.

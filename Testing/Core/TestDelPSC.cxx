@@ -418,15 +418,15 @@ TEST(DelPSC, BadInputIsRefusedClearly)
   EXPECT_EQ(skipped.Topology.EulerCharacteristic, 2);
   EXPECT_EQ(skipped.DiskViolations, 0u);
   // An unwelded seam (the cube's first face cut along its diagonal, the cut's two sides
-  // with their own points at the same coordinates) is welded back, with a warning.
+  // with their own points at the same coordinates) is welded back, silently: VTK's
+  // sources and CAD exports repeat their faces' corners, no defect to warn of.
   TriangleMesh seam = test::UnitCube();
   seam.Points.push_back(seam.Points[0]);
   seam.Points.push_back(seam.Points[3]);
   seam.Triangles[1] = { static_cast<std::uint32_t>(seam.Points.size() - 2),
     static_cast<std::uint32_t>(seam.Points.size() - 1), 1 };
   const DelPSCResult welded = MeshPiecewiseSmoothComplex(seam, {}, {}, nullptr);
-  ASSERT_FALSE(welded.Warnings.empty());
-  EXPECT_NE(welded.Warnings[0].find("merged"), std::string::npos);
+  EXPECT_TRUE(welded.Warnings.empty());
   EXPECT_EQ(welded.Topology.EulerCharacteristic, 2);
   EXPECT_EQ(welded.Topology.BoundaryEdges, 0u);
   // Two interpenetrating cubes: said so, and the refinement where the sheets cross stops.

@@ -9,6 +9,7 @@
 #include "vtkCoconeNoisySurface.h"
 #include "vtkCommand.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -119,6 +120,49 @@ int TestCoconeNoisySurfaceBadInput(int, char*[])
     vtkSmartPointer<vtkPolyData> mesh = faithful_test::Tetrahedron(true, 1.0);
     const Outcome o = Run(mesh);
     e.Expect(o.Warnings.find("cells that are not vertices") != std::string::npos, "mesh input: cells ignored", o);
+  }
+  {
+    // A few samples at 1e30: left out with a warning and counted; the output stays near
+    // the torus (it reached 1e29 before).
+    faithful::PointList<3> far = torus;
+    for (int k = 0; k < 5; ++k)
+    {
+      far.emplace_back(1e30 * (k - 2), 1e30, -1e30);
+    }
+    vtkNew<vtkCoconeNoisySurface> filter;
+    vtkNew<faithful_test::MessageObserver> observer;
+    observer->Watch(filter);
+    filter->SetInputData(Points(far));
+    filter->Update();
+    double b[6];
+    filter->GetOutput()->GetBounds(b);
+    const Outcome o{ observer->Errors, observer->Warnings, filter->GetOutput()->GetNumberOfPoints(),
+      filter->GetOutput()->GetNumberOfPolys() };
+    e.Expect(o.Warnings.find("outliers") != std::string::npos &&
+        faithful_test::FieldValue(filter->GetOutput(), "FarOutliers") == 5.0 &&
+        faithful_test::FieldValue(filter->GetOutput(), "Closed") == 1.0 && std::max({ -b[0], b[1], -b[2], b[3], -b[4], b[5] }) < 2.0,
+      "samples at 1e30: left out, warned, counted; a closed torus", o);
+  }
+  {
+    // NaN and infinite parameters: an error each, the value unchanged.
+    vtkNew<vtkCoconeNoisySurface> f;
+    vtkNew<faithful_test::MessageObserver> observer;
+    observer->Watch(f);
+    const double rho = f->GetRho(), scale = f->GetPruningScale();
+    f->SetFeatureSize(std::nan(""));
+    f->SetRho(std::nan(""));
+    f->SetPruningScale(-std::numeric_limits<double>::infinity());
+    const Outcome o{ observer->Errors, observer->Warnings, 0, 0 };
+    e.Expect(f->GetFeatureSize() == 0.0 && f->GetRho() == rho && f->GetPruningScale() == scale &&
+        o.Errors.find("PruningScale must be a finite number") != std::string::npos,
+      "NaN/Inf parameters: refused, unchanged", o);
+  }
+  {
+    // A feature size larger than the samples: an empty surface, and a warning that says
+    // which (it said "the extraction was repaired" before).
+    const Outcome o = Run(Points(torus), [](vtkCoconeNoisySurface* f) { f->SetFeatureSize(1e6); });
+    e.Expect(o.Triangles == 0 && o.Warnings.find("feature size") != std::string::npos,
+      "huge feature size: empty, warned", o);
   }
   {
     vtkNew<AbortAtHalf> abort;

@@ -5,12 +5,17 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
+#include "vtkCubeSource.h"
 #include "vtkDelPSCMesher.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 using faithful_test::Outcome;
 using faithful_test::Tetrahedron;
@@ -101,6 +106,69 @@ int TestDelPSCMesherBadInput(int, char*[])
     m->SetLambda(0.05);
     m->SetMaxNumberOfPoints(3000);
   });
+  // A PatchId array shorter than the cells (read past its end before), of several
+  // components, of strings: refused before it is read.
+  for (const auto& [what, components, tuples, keyword] : { std::make_tuple("short", 1, 2, "one per cell"),
+         std::make_tuple("3 components", 3, 4, "components"), std::make_tuple("strings", 0, 4, "numeric") })
+  {
+    ExpectRejected(std::string("PatchId array: ") + what, keyword, [&](vtkDelPSCMesher* m) {
+      auto data = Tetrahedron(true);
+      vtkSmartPointer<vtkAbstractArray> ids;
+      if (components == 0)
+      {
+        ids = vtkSmartPointer<vtkStringArray>::New();
+      }
+      else
+      {
+        ids = vtkSmartPointer<vtkIntArray>::New();
+        ids->SetNumberOfComponents(components);
+      }
+      ids->SetName("PatchId");
+      ids->SetNumberOfTuples(tuples);
+      for (vtkIdType k = 0; k < tuples * std::max(components, 1) && components > 0; ++k)
+      {
+        vtkIntArray::SafeDownCast(ids)->SetValue(k, 0);
+      }
+      data->GetCellData()->AddArray(ids);
+      m->SetInputData(data);
+      m->SetPatchIdArrayName("PatchId");
+    });
+  }
+  // A polygon that names a point the input does not have.
+  ExpectRejected("point id out of range", "refers to point", [](vtkDelPSCMesher* m) {
+    auto data = Tetrahedron(true);
+    const vtkIdType bad[3] = { 0, 1, 9 };
+    data->GetPolys()->InsertNextCell(3, bad);
+    m->SetInputData(data);
+  });
+  // NaN FeatureAngle: an error, the value unchanged (it behaved like 180 before).
+  {
+    vtkNew<vtkDelPSCMesher> m;
+    vtkNew<faithful_test::MessageObserver> observer;
+    observer->Watch(m);
+    m->SetFeatureAngle(std::nan(""));
+    m->SetLambda(std::numeric_limits<double>::infinity());
+    const Outcome o{ observer->Errors, observer->Warnings, 0, 0 };
+    expectations.Expect(m->GetFeatureAngle() == 30.0 && m->GetLambda() == 0.0 &&
+        o.Errors.find("FeatureAngle must be a finite number") != std::string::npos,
+      "NaN/Inf parameters: refused, unchanged", o);
+  }
+  // An unused point at 1e30 (it made every triangle "degenerate") and an unused NaN point:
+  // ignored; an unwelded closed mesh (vtkCubeSource): welded without a warning.
+  ExpectMeshedWith("unused far and NaN points", "", [](vtkDelPSCMesher* m) {
+    auto data = Tetrahedron(true);
+    data->GetPoints()->InsertNextPoint(1e30, 0, 0);
+    data->GetPoints()->InsertNextPoint(std::nan(""), 0, 0);
+    m->SetInputData(data);
+  });
+  {
+    const Outcome o = Run([](vtkDelPSCMesher* m) {
+      vtkNew<vtkCubeSource> cube;
+      cube->Update();
+      m->SetInputData(cube->GetOutput());
+    });
+    expectations.Expect(o.Errors.empty() && o.Warnings.empty() && o.Triangles > 0, "vtkCubeSource: no warning", o);
+  }
   // Abort: a warning and an empty output.
   {
     const Outcome o = Run([](vtkDelPSCMesher* m) {

@@ -4,6 +4,7 @@
 #include "FaithfulBadInput.h"
 
 #include "vtkCellArray.h"
+#include "vtkCubeSource.h"
 #include "vtkExecutive.h"
 #include "vtkImplicitFunction.h"
 #include "vtkLipschitzChewMesher.h"
@@ -102,17 +103,84 @@ int TestLipschitzChewMesherBadInput(int, char*[])
     });
     Expect(o.Warnings.find("cut") != std::string::npos && o.Triangles > 0, "cut bounds: warned, open result", o);
   }
-  // An absurdly small epsilon: the point cap stops refinement and says so.
+  // An epsilon that needs about twice the cap: the cap stops refinement and says so.
   {
     const Outcome o = Run([](vtkLipschitzChewMesher* m) {
       vtkNew<vtkSphere> sphere;
       m->SetImplicitFunction(sphere);
       m->SetBounds(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
-      m->SetEpsilon(1e-6);
-      m->SetMaxNumberOfPoints(2000);
+      m->SetEpsilon(0.025);
+      m->SetMaxNumberOfPoints(1000);
     });
-    Expect(o.Warnings.find("point cap") != std::string::npos && o.Points > 0 && o.Points <= 2000,
-      "tiny epsilon: point cap warned, partial output", o);
+    Expect(o.Warnings.find("point cap") != std::string::npos && o.Points > 0 && o.Points <= 1000,
+      "small epsilon: point cap warned, partial output", o);
+  }
+  // An absurdly small epsilon: refused at once (it took 81 s to reach the default cap).
+  ExpectRejected("tiny epsilon", "MaxNumberOfPoints", [](vtkLipschitzChewMesher* m) {
+    vtkNew<vtkSphere> sphere;
+    m->SetImplicitFunction(sphere);
+    m->SetBounds(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
+    m->SetEpsilon(1e-6);
+  });
+  // Epsilon beyond the surface's size, given or through bounds far larger than it: said
+  // so, not "coplanar" (as before) nor "no zero set".
+  ExpectRejected("epsilon = diagonal / 4", "epsilon is too large", [](vtkLipschitzChewMesher* m) {
+    vtkNew<vtkSphere> sphere;
+    m->SetImplicitFunction(sphere);
+    m->SetBounds(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
+    m->SetEpsilon(4.5 / 4.0);
+  });
+  ExpectRejected("epsilon = 10 x diagonal", "epsilon is too large", [](vtkLipschitzChewMesher* m) {
+    vtkNew<vtkSphere> sphere;
+    m->SetImplicitFunction(sphere);
+    m->SetBounds(-1.3, 1.3, -1.3, 1.3, -1.3, 1.3);
+    m->SetEpsilon(45.0);
+  });
+  ExpectRejected("bounds of +-1e30", "small against the region", [](vtkLipschitzChewMesher* m) {
+    vtkNew<vtkSphere> sphere;
+    m->SetImplicitFunction(sphere);
+    m->SetBounds(-1e30, 1e30, -1e30, 1e30, -1e30, 1e30);
+  });
+  // NaN parameters: an error, the value unchanged.
+  {
+    vtkNew<vtkLipschitzChewMesher> m;
+    vtkNew<faithful_test::MessageObserver> observer;
+    observer->Watch(m);
+    m->SetEpsilon(std::nan(""));
+    m->SetMaxRadiusEdgeRatio(std::nan(""));
+    m->SetRelativeSampleSpacing(std::numeric_limits<double>::infinity());
+    const Outcome o{ observer->Errors, observer->Warnings, 0, 0 };
+    Expect(m->GetEpsilon() == 0.0 && m->GetMaxRadiusEdgeRatio() == 1.0 && m->GetRelativeSampleSpacing() == 1.0 / 128 &&
+        o.Errors.find("MaxRadiusEdgeRatio must be a finite number") != std::string::npos,
+      "NaN and Inf parameters: refused, values unchanged", o);
+  }
+  // One unused point at 1e30 beside a valid mesh, and an unwelded closed mesh: meshed, no
+  // false warning ("degenerate", "intersects itself").
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      auto data = Tetrahedron(true);
+      data->GetPoints()->InsertNextPoint(1e30, 0, 0);
+      data->GetPoints()->InsertNextPoint(std::nan(""), 0, 0);
+      m->SetInputData(data);
+    });
+    Expect(o.Errors.empty() && o.Triangles > 0, "unused far and NaN points: ignored", o);
+  }
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      vtkNew<vtkCubeSource> cube;
+      cube->Update();
+      m->SetInputData(cube->GetOutput());
+    });
+    Expect(o.Errors.empty() && o.Warnings.empty() && o.Triangles > 0, "vtkCubeSource (unwelded): no warning", o);
+  }
+  // A sample spacing that would be 1e8 points: coarsened, said so, quick.
+  {
+    const Outcome o = Run([](vtkLipschitzChewMesher* m) {
+      m->SetInputData(Tetrahedron(true));
+      m->SetRelativeSampleSpacing(1e-4);
+    });
+    Expect(o.Warnings.find("RelativeSampleSpacing") != std::string::npos && o.Triangles > 0,
+      "tiny sample spacing: coarsened, warned", o);
   }
   // An open mesh and a non-manifold mesh: warned, meshed anyway.
   {

@@ -156,6 +156,59 @@ void RunEveryCase()
     const Outcome f = Run(offset);
     Expect(f.Errors.empty() && f.Curves == 1, "curve of size 1 at 1e6 from the origin: one curve", f);
   }
+  for (const int far : { 1, 40 })
+  {
+    // Samples at 1e30 beside a curve of size 1: left out with a warning, counted; the
+    // curve is the one without them, and no output point reaches them.
+    auto input = Circle(2000, 1.0, 0.003);
+    for (int k = 0; k < far; ++k)
+    {
+      input->GetPoints()->InsertNextPoint(1e30, (k % 2) * 1e30, 0.0);
+    }
+    vtkNew<vtkNoisyCurveReconstruction> filter;
+    filter->SetEstimateAllCenters(estimateAllCenters);
+    vtkNew<faithful_test::MessageObserver> observer;
+    observer->Watch(filter);
+    filter->SetInputData(input);
+    filter->Update();
+    const Outcome o{ observer->Errors, observer->Warnings, filter->GetOutput()->GetNumberOfPoints(),
+      filter->GetOutput()->GetNumberOfLines(), 0 };
+    double bounds[6];
+    filter->GetOutput()->GetBounds(bounds);
+    Expect(o.Errors.empty() && o.Warnings.find("outliers") != std::string::npos && o.Curves == 1 &&
+        faithful_test::FieldValue(filter->GetOutput(), "FarOutliers") == far && bounds[1] < 2.0 && bounds[3] < 2.0,
+      std::to_string(far) + " samples at 1e30: left out, warned, counted, one curve", o);
+  }
+  {
+    // Every parameter at its maximum: an empty curve output, said so and why.
+    const Outcome o = Run(Circle(2000, 1.0, 0.003), [](vtkNoisyCurveReconstruction* f) {
+      f->SetFeatureSize(VTK_DOUBLE_MAX);
+      f->SetOmega(4.0);
+      f->SetRho(1000.0);
+      f->SetCoarseGrowthFactor(4.0);
+      f->SetMaxCoarseRadius(100.0);
+      f->SetMaxTiltAngle(45.0);
+      f->SetPruningExponent(1.0);
+      f->SetFeatureSizeIterations(10);
+      f->SetPlanarityTolerance(1.0);
+    });
+    Expect(o.Curves == 0 && o.Warnings.find("No curve was reconstructed") != std::string::npos &&
+        o.Warnings.find("FeatureSize") != std::string::npos,
+      "every parameter at its maximum: an empty output with a warning that names FeatureSize", o);
+  }
+  {
+    // NaN and infinite parameters: an error each, the value unchanged.
+    vtkNew<vtkNoisyCurveReconstruction> f;
+    vtkNew<faithful_test::MessageObserver> observer;
+    observer->Watch(f);
+    f->SetFeatureSize(std::nan(""));
+    f->SetRho(std::nan(""));
+    f->SetMaxTiltAngle(std::numeric_limits<double>::infinity());
+    const Outcome o{ observer->Errors, observer->Warnings, 0, 0, 0 };
+    Expect(f->GetFeatureSize() == 0.0 && f->GetRho() == 5.0 && f->GetMaxTiltAngle() == 18.0 &&
+        o.Errors.find("Rho must be a finite number") != std::string::npos,
+      "NaN/Inf parameters: refused, unchanged", o);
+  }
   {
     // Abort: a warning, empty outputs, and no hang.
     auto input = Circle(20000, 1.0, 0.003);

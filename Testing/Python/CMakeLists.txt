@@ -28,11 +28,15 @@ add_test(NAME Python.CoconeNoisySurface
 add_test(NAME Python.ExampleImageCocone
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_example_image.py"
     reconstruct_surface.py surface.png reconstruct_surface.png)
+# About 300 bad and extreme inputs and parameters through the four filters (its table goes
+# to the notes of the reliability work).
+add_test(NAME Python.BadInputs
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_bad_inputs.py")
 add_test(NAME Python.InstalledPackage
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/test_installed_package.py"
     "${CMAKE_COMMAND}" "${CMAKE_BINARY_DIR}")
 set_tests_properties(Python.NoisyCurveReconstruction Python.ExampleImage Python.InstalledPackage
-  Python.LipschitzChewMesher Python.ExampleImageLipschitz Python.DelPSCMesher Python.ExampleImageDelPSC Python.CoconeNoisySurface Python.ExampleImageCocone
+  Python.LipschitzChewMesher Python.ExampleImageLipschitz Python.BadInputs Python.DelPSCMesher Python.ExampleImageDelPSC Python.CoconeNoisySurface Python.ExampleImageCocone
   PROPERTIES ENVIRONMENT "${faithful_python_env}" TIMEOUT 600 LABELS "Python")
 # The installed-package test installs the whole build: keep it apart from the others.
 set_tests_properties(Python.InstalledPackage PROPERTIES RUN_SERIAL ON)

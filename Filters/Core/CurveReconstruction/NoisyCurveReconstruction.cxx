@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "CurveReconstruction/NoisyCurveReconstruction.h"
 
+#include "Common/FarOutliers.h"
 #include "Common/KdTree.h"
 
 #include <CGAL/Delaunay_triangulation_2.h>
@@ -481,7 +482,9 @@ double EstimateCurveFeatureSize(const PointList<2>& allSamples,
   return unit;
 }
 
-CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
+namespace
+{
+CurveReconstructionResult ReconstructNearSamples(const PointList<2>& samples,
   const CurveReconstructionParameters& parameters, const ProgressCallback& progress)
 {
   if (samples.empty())
@@ -501,6 +504,39 @@ CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
   CurveReconstructionResult result =
     ReconstructAtUnit(samples, parameters, unit, parameters.EstimateAllCenters, progress, begin, 1.0);
   result.FeatureSizeEstimated = estimated;
+  return result;
+}
+} // namespace
+
+CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
+  const CurveReconstructionParameters& parameters, const ProgressCallback& progress)
+{
+  for (const Vec2& p : samples)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
+    }
+  }
+  const std::vector<std::uint32_t> far = FindFarOutliers(samples, parameters.FarOutlierRatio);
+  if (far.empty())
+  {
+    return ReconstructNearSamples(samples, parameters, progress);
+  }
+  std::vector<std::uint32_t> kept;
+  CurveReconstructionResult result = ReconstructNearSamples(WithoutFarOutliers(samples, far, kept), parameters, progress);
+  for (std::uint32_t& sample : result.CenterSample)
+  {
+    sample = kept[sample];
+  }
+  std::vector<std::uint32_t> owner(samples.size(), CurveReconstructionResult::NoOwner);
+  for (std::size_t i = 0; i < result.SampleOwner.size(); ++i)
+  {
+    owner[kept[i]] = kept[result.SampleOwner[i]];
+  }
+  result.SampleOwner = std::move(owner);
+  result.FarOutliers = far;
+  result.Warnings.insert(result.Warnings.begin(), FarOutlierWarning(far.size(), samples.size(), parameters.FarOutlierRatio));
   return result;
 }
 } // namespace faithful

@@ -12,6 +12,7 @@
 #include "CenterPoints/Pruning.h"
 #include "CurveReconstruction/NNCrust.h"
 
+#include <string>
 #include <vector>
 
 namespace faithful
@@ -37,6 +38,9 @@ struct CurveReconstructionParameters
   /// The estimate's pilot reconstructions use at most this many samples (every k-th):
   /// the feature size is a property of the curve, not of the sampling density.
   std::size_t FeatureSizeSampleLimit = 20000;
+  /// Beyond the thesis: samples farther from the others than this factor times the size
+  /// of the rest are left out before anything else (FindFarOutliers); <= 0 keeps all.
+  double FarOutlierRatio = 100.0;
 };
 
 struct CurveReconstructionResult
@@ -62,9 +66,15 @@ struct CurveReconstructionResult
   bool FeatureSizeEstimated = false;
   /// Samples whose coarse neighbourhood never met the Rho rule (of all samples).
   std::size_t NotConverged = 0;
+  /// Samples left out as far outliers (FarOutlierRatio), by increasing index: their
+  /// SampleOwner is NoOwner. CenterSample and SampleOwner index the input samples.
+  std::vector<std::uint32_t> FarOutliers;
+  static constexpr std::uint32_t NoOwner = 0xffffffffu;
+  std::vector<std::string> Warnings;
 };
 
-/// Runs the whole chapter-3 pipeline. Throws Aborted when progress returns false.
+/// Runs the whole chapter-3 pipeline on the samples without their far outliers. Throws
+/// Aborted when progress returns false, InputError on non-finite coordinates.
 CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
   const CurveReconstructionParameters& parameters, const ProgressCallback& progress = nullptr);
 

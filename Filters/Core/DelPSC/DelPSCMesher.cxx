@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "DelPSC/DelPSCMesher.h"
 
+#include "Common/InputMesh.h"
 #include "DelPSC/Protection.h"
 #include "RestrictedDelaunay/RefinementEngine.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
@@ -1045,13 +1046,17 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
   {
     throw InputError{ "lambda must be a finite length >= 0 (0 = automatic)" };
   }
-  Box3 box;
-  for (const Vec3& p : input.Points)
+  if (!patchIds.empty() && patchIds.size() != input.Triangles.size())
   {
-    if (!p.allFinite())
-    {
-      throw InputError{ "the input mesh has NaN or infinite coordinates" };
-    }
+    throw InputError{ "the patch ids must give one value per triangle" };
+  }
+  // Points with equal coordinates are one point (an unwelded seam would otherwise be two
+  // boundary curves on top of each other, which no protecting balls separate); the
+  // points no triangle uses are no part of the model.
+  const WeldedMesh welded = WeldInputMesh(input);
+  Box3 box;
+  for (const Vec3& p : welded.Mesh.Points)
+  {
     box.Add(p);
   }
   const double diagonal = box.Diagonal();
@@ -1063,58 +1068,16 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
   // the output is invariant under translation and scaling to the last bit the data allow.
   const Vec3 middle = 0.5 * (box.Low + box.High);
   const double scale = 1.0 / diagonal;
-  // Points with equal coordinates are one point (an unwelded seam would otherwise be two
-  // boundary curves on top of each other, which no protecting balls separate).
   TriangleMesh mesh;
-  std::vector<std::uint32_t> weld(input.Points.size());
+  for (const Vec3& p : welded.Mesh.Points)
   {
-    std::vector<std::uint32_t> order(input.Points.size());
-    std::iota(order.begin(), order.end(), 0u);
-    auto less = [&](std::uint32_t a, std::uint32_t b) {
-      const Vec3& p = input.Points[a];
-      const Vec3& q = input.Points[b];
-      return std::make_tuple(p.x(), p.y(), p.z(), a) < std::make_tuple(q.x(), q.y(), q.z(), b);
-    };
-    std::sort(order.begin(), order.end(), less);
-    std::vector<std::uint32_t> representative(input.Points.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-    {
-      const bool same = k > 0 && input.Points[order[k]] == input.Points[order[k - 1]];
-      representative[order[k]] = same ? representative[order[k - 1]] : order[k];
-    }
-    std::vector<std::uint32_t> index(input.Points.size(), std::numeric_limits<std::uint32_t>::max());
-    for (std::uint32_t i = 0; i < input.Points.size(); ++i)
-    {
-      const std::uint32_t r = representative[i];
-      if (index[r] == std::numeric_limits<std::uint32_t>::max())
-      {
-        index[r] = static_cast<std::uint32_t>(mesh.Points.size());
-        mesh.Points.push_back((input.Points[r] - middle) * scale);
-      }
-      weld[i] = index[r];
-    }
-  }
-  const std::size_t welded = input.Points.size() - mesh.Points.size();
-  // Triangles with a repeated vertex are no triangles; zero-area ones are skipped too
-  // (below).
-  if (!patchIds.empty() && patchIds.size() != input.Triangles.size())
-  {
-    throw InputError{ "the patch ids must give one value per triangle" };
+    mesh.Points.push_back((p - middle) * scale);
   }
   std::vector<std::uint32_t> keptPatchIds;
   std::size_t zeroArea = 0;
-  for (std::size_t t = 0; t < input.Triangles.size(); ++t)
+  for (std::size_t t = 0; t < welded.Mesh.Triangles.size(); ++t)
   {
-    const Triangle& original = input.Triangles[t];
-    if (original[0] >= input.Points.size() || original[1] >= input.Points.size() || original[2] >= input.Points.size())
-    {
-      throw InputError{ "a triangle refers to a point that does not exist" };
-    }
-    const Triangle tri = { weld[original[0]], weld[original[1]], weld[original[2]] };
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
-    {
-      continue;
-    }
+    const Triangle& tri = welded.Mesh.Triangles[t];
     // Zero area: no normal, no patch; its edges would make curves that run along others
     // (a cap's long edge), which no protecting balls can separate.
     const Vec3 a = mesh.Points[tri[0]], b = mesh.Points[tri[1]], c = mesh.Points[tri[2]];
@@ -1126,7 +1089,7 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
     mesh.Triangles.push_back(tri);
     if (!patchIds.empty())
     {
-      keptPatchIds.push_back(patchIds[t]);
+      keptPatchIds.push_back(patchIds[welded.SourceTriangle[t]]);
     }
   }
   if (mesh.Triangles.empty())
@@ -1139,10 +1102,8 @@ DelPSCResult MeshPiecewiseSmoothComplex(const TriangleMesh& input, const std::ve
     result.Warnings.push_back(std::to_string(input.Triangles.size() - mesh.Triangles.size()) +
       " degenerate triangles were skipped (" + std::to_string(zeroArea) + " of zero area, the others repeat a vertex)");
   }
-  if (welded > 0)
-  {
-    result.Warnings.push_back(std::to_string(welded) + " input points repeat the coordinates of another and were merged");
-  }
+  // (Merged points are no defect: VTK's sources and most CAD exports repeat the corners of
+  // their faces.)
   // What the model is, said before meshing it: DelPSC meshes open and non-manifold models
   // (their boundary and non-manifold edges are curves), but a model that intersects itself
   // is no complex, and the disk condition cannot hold where its sheets cross.

@@ -4,7 +4,9 @@
 #include "RestrictedDelaunay/ImplicitSurfaceOracle.h"
 #include "RestrictedDelaunay/RefinementEngine.h"
 #include "RestrictedDelaunay/TriangleMeshOracle.h"
+#include "Common/InputMesh.h"
 #include "Common/Parallel.h"
+#include "Common/PlaneFit.h"
 
 #include <algorithm>
 #include <atomic>
@@ -210,7 +212,39 @@ void CheckParameters(const ChewParameters& parameters)
 /// under 5%. (Chosen ε: the diagonal's fraction, as ε is not known yet.)
 double SampleSpacing(const ChewParameters& parameters, double diagonal)
 {
-  return std::max(parameters.RelativeSampleSpacing * diagonal, 0.5 * parameters.Epsilon);
+  // An ε too large for the surface is refused later with its own message; a sample that
+  // coarse would miss the surface and say so instead.
+  return std::max(parameters.RelativeSampleSpacing * diagonal, 0.5 * std::min(parameters.Epsilon, diagonal / 32.0));
+}
+
+/// The most points a mesh input's surface sample has (RelativeSampleSpacing is coarsened
+/// beyond it); the implicit survey has its own bound (400 grid steps per axis).
+constexpr double MaxSamplePoints = 250000.0;
+
+/// Why the refinement cannot start from `initial` (fewer than 4 points, or all in one
+/// plane), in the user's terms.
+std::string WhyNoInitialTetrahedron(const SurfaceDescription& surface, const PointList<3>& initial, double epsilon)
+{
+  const PlaneFrame plane = FitPlane(surface.Sample.Points);
+  std::ostringstream message;
+  if (plane.MaxDeviation <= 1e-9 * plane.Diagonal)
+  {
+    message << "the surface is flat (all its points lie in one plane): nothing to mesh in 3D";
+  }
+  else if (surface.Sample.Points.size() < 64)
+  {
+    message << "only " << surface.Sample.Points.size()
+            << " points of the surface were found at the sampling resolution: the surface is small against the "
+               "region searched; give bounds closer to it or a smaller RelativeSampleSpacing";
+  }
+  else
+  {
+    message << "epsilon is too large for this surface: it is " << epsilon / plane.Diagonal
+            << " times the diagonal of the surface's bounding box, and the " << initial.size()
+            << " points 2 epsilon apart that start the refinement do not span a volume; choose epsilon below "
+               "an eighth of that diagonal, or 0 to let the theorem choose it";
+  }
+  return message.str();
 }
 
 /// ε and the certificate behind it. A chosen ε waits for the Lipschitz estimate (on every
@@ -306,6 +340,20 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
   }
 
   const double squaredEpsilon = epsilon * epsilon;
+  // An ε that needs far more vertices than the cap allows is a mistake (a unit slip, a
+  // typo): said at once, instead of refining for minutes towards a mesh that stops at the
+  // cap half done.
+  const double needed = surface.Area / (2.6 * squaredEpsilon);
+  if (parameters.Epsilon > 0.0 && needed > 4.0 * static_cast<double>(parameters.MaxNumberOfPoints))
+  {
+    std::ostringstream message;
+    message << "epsilon is too small for the point cap: it would take about " << needed
+            << " vertices (the surface's area over 2.6 epsilon squared), more than 4 times MaxNumberOfPoints ("
+            << parameters.MaxNumberOfPoints << "); choose an epsilon at least "
+            << std::sqrt(needed / (4.0 * static_cast<double>(parameters.MaxNumberOfPoints)))
+            << " times larger, raise MaxNumberOfPoints, or give 0 to let the theorem choose it";
+    throw InputError{ message.str() };
+  }
   const double maxRatio = parameters.MaxRadiusEdgeRatio * (1.0 + 1e-9);
   Engine engine(surface.Oracle, [&](const Engine::RestrictedFacet& facet, const std::array<Vec3, 3>& vertices) {
     if (facet.SquaredRadius > squaredEpsilon || RadiusEdgeRatio(vertices) > maxRatio)
@@ -329,13 +377,16 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
     sites.resize(parameters.MaxNumberOfPoints);
     result.Certificate.PointCapReached = true;
   }
-  if (!engine.InsertInitial(sites))
+  if (sites.size() < 4 || !engine.InsertInitial(sites))
   {
-    throw InputError{ "the surface points are coplanar: nothing to mesh in 3D" };
+    throw InputError{ WhyNoInitialTetrahedron(surface, initial, epsilon) };
   }
 
-  // Chew's refinement loop; bounded by the point cap, and abortable.
+  // Chew's refinement loop; bounded by the point cap and by a work bound from the area
+  // and ε (a surface of area A has about A / (2.6 ε²) vertices when every facet's ball is
+  // under ε: measured 2.2-3.0 on spheres, tori and the bunny), and abortable.
   const double expected = std::max(1.0, surface.Area / (2.6 * squaredEpsilon));
+  const double workBound = std::max(1000.0, 20.0 * expected);
   std::size_t vertices = engine.GetTriangulation().number_of_vertices();
   // Inserts a restricted facet's ball center; false when that is impossible (the center is
   // already a vertex) or changed nothing (in exact arithmetic the center conflicts with a
@@ -366,6 +417,11 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
         result.Certificate.PointCapReached = true;
         return;
       }
+      if (static_cast<double>(result.RefinementInsertions + result.ManifoldInsertions) >= workBound)
+      {
+        result.WorkBoundReached = true;
+        return;
+      }
       if (refineFacet(key, facet.Center, facet.Stamp))
       {
         ++result.RefinementInsertions;
@@ -382,7 +438,8 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
   // restricted edges with one or three facets. As CGAL's Manifold_tag does, the facets on
   // such edges of a surface known to be closed are then refined too, and Chew's loop runs
   // again; a bounded number of rounds.
-  for (int round = 0; round < 16 && !result.Certificate.PointCapReached && surface.ExpectClosed; ++round)
+  for (int round = 0; round < 16 && !result.Certificate.PointCapReached && !result.WorkBoundReached && surface.ExpectClosed;
+       ++round)
   {
     // Closedness asked only when it matters (on a mesh input, its topology).
     const auto onBadEdges = FacetsOnBadEdges(engine);
@@ -433,6 +490,15 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
     message << "the point cap (" << parameters.MaxNumberOfPoints
             << ") was reached before every facet met the criteria; the mesh is what was built "
                "so far";
+    result.Warnings.push_back(message.str());
+  }
+  if (result.WorkBoundReached)
+  {
+    std::ostringstream message;
+    message << "the refinement stopped after " << result.RefinementInsertions + result.ManifoldInsertions
+            << " insertions, 20 times the " << static_cast<std::size_t>(expected)
+            << " vertices the surface's area and epsilon predict: the surface is not Lipschitz at this epsilon "
+               "(a crease, a cusp or a self-intersection?); the mesh is what was built so far";
     result.Warnings.push_back(message.str());
   }
   if (!result.Topology.IsClosedManifold())
@@ -504,31 +570,28 @@ ChewResult MeshImplicitSurface(const std::function<double(const Vec3&)>& f,
 }
 
 ChewResult MeshTriangleSurface(
-  const TriangleMesh& inputMesh, const ChewParameters& inputParameters, const ProgressCallback& progress)
+  const TriangleMesh& userMesh, const ChewParameters& inputParameters, const ProgressCallback& progress)
 {
   const Clock::time_point start = Clock::now();
   CheckParameters(inputParameters);
-  if (inputMesh.Points.empty() || inputMesh.Triangles.empty())
+  if (userMesh.Points.empty() || userMesh.Triangles.empty())
   {
     throw InputError{ "the input mesh has no triangles" };
   }
+  // Only the points the triangles use, welded: an unused far point would set the scale,
+  // and an unwelded closed mesh would look open and self-intersecting.
+  const WeldedMesh welded = WeldInputMesh(userMesh);
+  const TriangleMesh& inputMesh = welded.Mesh;
   Box3 box;
   for (const Vec3& p : inputMesh.Points)
   {
-    if (!p.allFinite())
-    {
-      throw InputError{ "the input mesh has NaN or infinite coordinates" };
-    }
     box.Add(p);
   }
-  for (const Triangle& t : inputMesh.Triangles)
-  {
-    if (std::max({ t[0], t[1], t[2] }) >= inputMesh.Points.size())
-    {
-      throw InputError{ "a triangle refers to a point that does not exist" };
-    }
-  }
   const Normalization frame(box);
+  if (inputMesh.Triangles.empty())
+  {
+    throw InputError{ "every triangle of the input mesh repeats a vertex" };
+  }
   const ChewParameters parameters = frame.ToNormalized(inputParameters);
   TriangleMesh mesh = inputMesh;
   for (Vec3& p : mesh.Points)
@@ -545,14 +608,27 @@ ChewResult MeshTriangleSurface(
   std::future<std::size_t> inputIntersections =
     helper.Submit([&inputMesh] { return CountSelfIntersections(inputMesh); });
   oracle.emplace(std::move(mesh));
-  const double spacing = SampleSpacing(parameters, oracle->Bounds().Diagonal());
+  // The sample (for the Lipschitz estimate and the initial points) has about area/h²
+  // points: at most MaxSamplePoints, whatever RelativeSampleSpacing asks (1e-4 of the
+  // diagonal would be 1e8 points and minutes of work for no better estimate).
+  const double requested = SampleSpacing(parameters, oracle->Bounds().Diagonal());
+  const double spacing = std::max(requested, std::sqrt(oracle->Area() / MaxSamplePoints));
+  std::vector<std::string> warnings;
+  if (spacing > requested)
+  {
+    std::ostringstream message;
+    message << "RelativeSampleSpacing " << parameters.RelativeSampleSpacing << " would sample the surface with about "
+            << static_cast<std::size_t>(oracle->Area() / (requested * requested)) << " points; "
+            << static_cast<std::size_t>(MaxSamplePoints) << " were used (a relative spacing of " << spacing
+            << ")";
+    warnings.push_back(message.str());
+  }
   surface.emplace(SurfaceDescription{ *oracle, oracle->Sample(spacing), spacing,
     [&oracle] { return oracle->NormalDeviation(); }, oracle->Area(),
     [&checks] { return checks.Get().IsClosedManifold(); } });
   EpsilonAndCertificate certified = Certify(*surface, parameters, helper);
   helper.Submit([&checks] { checks.Claim(); });
   ChewResult result = MeshSurface(*surface, certified, parameters, progress, start);
-  std::vector<std::string> warnings;
   const MeshTopology& topology = checks.Get();
   if (!topology.IsClosedManifold())
   {

@@ -43,6 +43,11 @@ struct ChewResult
   /// Bad facets left as they are: their ball center was already a vertex, or (rounding)
   /// inserting it did not change them. Zero in every test.
   std::size_t UnrefinableFacets = 0;
+  /// The refinement stopped at its work bound: 20 times the vertex count the area and ε
+  /// predict (at least 1000 insertions), which a Lipschitz surface never needs; a warning
+  /// says so. Beside it, a given ε that would need over 4 times MaxNumberOfPoints vertices
+  /// is refused (InputError) before any refinement.
+  bool WorkBoundReached = false;
   std::vector<std::string> Warnings;
 };
 

@@ -2,6 +2,7 @@
 #include "SurfaceReconstruction/NoisySurfaceReconstruction.h"
 
 #include "CenterPoints/Pruning.h"
+#include "Common/FarOutliers.h"
 #include "Common/KdTree.h"
 #include "Common/Parallel.h"
 #include "Common/ThreadLocal.h"
@@ -13,6 +14,7 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <sstream>
 
 namespace faithful
 {
@@ -856,8 +858,12 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
 
   if (result.Surface.Triangles.empty())
   {
+    std::ostringstream noCandidate;
+    noCandidate << "no Cocone triangle among the " << result.SelectedCount
+                << " selected centres: the samples are coplanar or too few, or the feature size " << result.FeatureSize
+                << " is too large for them";
     result.Warnings.push_back(result.Cocone.Candidates == 0
-        ? std::string("no Cocone triangle: the samples are coplanar or too few")
+        ? noCandidate.str()
         : "no closed surface could be extracted (" + std::to_string(result.Cocone.Candidates) +
           " Cocone candidates, all deleted at sharp or boundary edges): a sample of an open "
           "surface? Boundaries are not reconstructed (the thesis assumes closed surfaces)");
@@ -866,19 +872,15 @@ SurfaceReconstructionResult ReconstructAtUnit(const PointList<3>& samples, const
 }
 } // namespace
 
-SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
+namespace
+{
+/// The pipeline on samples without far outliers.
+SurfaceReconstructionResult ReconstructNearSamples(const PointList<3>& samples,
   const SurfaceReconstructionParameters& parameters, const ProgressCallback& outerProgress)
 {
   if (samples.size() < 4)
   {
     throw InputError{ "at least 4 samples are needed, got " + std::to_string(samples.size()) };
-  }
-  for (const Vec3& p : samples)
-  {
-    if (!p.allFinite())
-    {
-      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
-    }
   }
   const SampleFitParameters& fitting = parameters.Fit;
   const bool fit = fitting.FitVertices || fitting.SubdivisionLevels > 0;
@@ -1015,6 +1017,34 @@ SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   {
     throw Aborted{};
   }
+  return result;
+}
+} // namespace
+
+SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
+  const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress)
+{
+  for (const Vec3& p : samples)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
+    }
+  }
+  const std::vector<std::uint32_t> far = FindFarOutliers(samples, parameters.FarOutlierRatio);
+  if (far.empty())
+  {
+    return ReconstructNearSamples(samples, parameters, progress);
+  }
+  std::vector<std::uint32_t> kept;
+  SurfaceReconstructionResult result =
+    ReconstructNearSamples(WithoutFarOutliers(samples, far, kept), parameters, progress);
+  for (std::uint32_t& sample : result.CenterSample)
+  {
+    sample = kept[sample];
+  }
+  result.FarOutliers = far;
+  result.Warnings.insert(result.Warnings.begin(), FarOutlierWarning(far.size(), samples.size(), parameters.FarOutlierRatio));
   return result;
 }
 } // namespace faithful

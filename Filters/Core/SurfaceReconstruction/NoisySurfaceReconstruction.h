@@ -85,6 +85,9 @@ struct SurfaceReconstructionParameters
   double MaxHoleDiameter = 6.0;
   std::size_t HoleSupportNeighbours = 32;
   double HoleSupportFraction = 0.9;
+  /// Beyond the thesis: samples farther from the others than this factor times the
+  /// model's size are left out before anything else (FindFarOutliers); <= 0 keeps all.
+  double FarOutlierRatio = 100.0;
   /// Rounds of the feature-size estimate when Estimation.FeatureSize <= 0.
   int FeatureSizeIterations = 2;
   /// The estimate's pilot reconstructions use at most this many samples (every k-th).
@@ -103,6 +106,9 @@ struct SurfaceReconstructionResult
   std::vector<char> Selected;
   std::size_t SelectedCount = 0;
   std::size_t OutlierCount = 0;
+  /// Samples left out as far outliers (FarOutlierRatio), by increasing index; a warning
+  /// says how many. CenterSample indexes the input samples all the same.
+  std::vector<std::uint32_t> FarOutliers;
   /// The output, triangles oriented outwards: vertices are the selected centres (fitted to
   /// the samples unless Fit.FitVertices is off) and the subdivision's vertices.
   TriangleMesh Surface;
@@ -143,8 +149,9 @@ struct SurfaceReconstructionResult
   std::vector<std::string> Warnings;
 };
 
-/// Runs the whole chapter-5 pipeline. Throws Aborted, and InputError on unusable input
-/// (fewer than 4 samples, non-finite coordinates).
+/// Runs the whole chapter-5 pipeline on the samples without their far outliers. Throws
+/// Aborted, and InputError on unusable input (fewer than 4 samples, non-finite
+/// coordinates).
 SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress = nullptr);
 
