@@ -35,13 +35,15 @@
  * or scale of the input. The thesis's asymptotic constants are impractical at real n;
  * the defaults are measured (README), and UseThesisConstants() selects the thesis's.
  *
- * Input: any vtkPointSet; only its points are used.
+ * Input: any vtkPointSet; only its points are used. Samples isolated from the rest by
+ * over two orders of magnitude (a stray point at 1e30) are left out first, with a warning
+ * and field data FarOutliers (Filters/BadInput.md).
  * Output port 0: the triangle mesh, oriented with outward normals, point data Normals
  * (area-weighted from the triangles, averaged with the fitted surface's normal with
  * FitToSamples) and
  * SourceSampleId (the sample of the vertex's
  * centre, -1 for a subdivision vertex); field data FeatureSize,
- * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, RemovedUnsupported,
+ * FeatureSizeEstimated, CoconeAngleUsed, NotConverged, Outliers, FarOutliers, RemovedUnsupported,
  * RemovedNonManifold, HolesFilled, RemovedCrossing, Closed, Components,
  * EulerCharacteristic, SelfIntersections (crossing pairs of triangles, up to 1000; a
  * warning when any), CertifiedFraction, UnfittedVertices; cell data Certified (1 where
@@ -51,6 +53,9 @@
  * EstimatedNormal, InitialRadius (r_p), CoarseRadius, CoarseWidth, TubeRadius,
  * CylinderHeight, RefinedCount, CoarseConverged, Selected (1 selected, 0 pruned,
  * 2 outlier), SourceSampleId.
+ *
+ * @warning A numeric parameter set to NaN or an infinity is refused (an error, the value
+ * unchanged); a finite value outside its range is clamped.
  */
 #ifndef vtkCoconeNoisySurface_h
 #define vtkCoconeNoisySurface_h

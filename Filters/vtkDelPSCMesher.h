@@ -28,6 +28,12 @@
  * Port 1: the protected feature curves as polylines through the ball centers (cell data
  * CurveId). Port 2: the protecting balls (points with Radius, FaceDimension, FaceId; one
  * vertex cell each).
+ *
+ * @warning The input is welded first: only the points its polygons use count (an unused
+ * point anywhere is ignored), points of equal coordinates are one (VTK's sources repeat
+ * their faces' corners). The PatchIdArrayName array must be numeric, of one component and
+ * one value per cell, without NaN; a polygon must name existing points; numeric parameters
+ * refuse NaN and infinities (Filters/BadInput.md).
  */
 
 #ifndef vtkDelPSCMesher_h

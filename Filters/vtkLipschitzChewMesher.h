@@ -28,8 +28,16 @@
  * LipschitzAngle, LipschitzRadius, NormalDeviation (-1 for implicit input),
  * TheoremEpsilonBound, Epsilon, EpsilonFromTheorem, PreconditionsHold, HausdorffBound,
  * MaxRadiusEdgeRatio, MinAngle, MaxSurfaceBallRadius, PointCapReached, ManifoldInsertions
- * (points the manifold repair added: see README), ClosedManifold,
+ * (points the manifold repair added: see README), WorkBoundReached, ClosedManifold,
  * EulerCharacteristic, and the string EpsilonChoice.
+ *
+ * @warning A mesh input is welded first: only the points its triangles use count
+ * (an unused point anywhere is ignored), points of equal coordinates are one. A given
+ * Epsilon that would need more than 4 times MaxNumberOfPoints vertices, or that is too
+ * large for the surface, is refused with a message that says what to choose; the
+ * refinement stops (WorkBoundReached, a warning) after 20 times the vertex count the
+ * surface's area and Epsilon predict; the surface sample has at most 250000 points.
+ * Numeric parameters refuse NaN and infinities (Filters/BadInput.md).
  */
 
 #ifndef vtkLipschitzChewMesher_h

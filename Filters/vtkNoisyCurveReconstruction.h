@@ -15,10 +15,14 @@
  * (0 = estimate it from the data: see README). The output does not depend on the
  * position, orientation or scale of the input.
  *
- * Input: any vtkPointSet whose points lie in a plane (z = 0 or any other plane).
+ * Input: any vtkPointSet whose points lie in a plane (z = 0 or any other plane). Samples
+ * isolated from the rest by over two orders of magnitude (a stray point at 1e30) are left
+ * out before the plane is fitted, with a warning and field data FarOutliers
+ * (Filters/BadInput.md).
  * Output port 0: one polyline per reconstructed curve through the selected centre
  * points; a closed curve repeats its first point id. Cell data CurveId, Closed; point
- * data SourceSampleId. Field data FeatureSize, FeatureSizeEstimated, NotConverged.
+ * data SourceSampleId. Field data FeatureSize, FeatureSizeEstimated, NotConverged,
+ * Junctions, OpenChains, FarOutliers. An empty port 0 comes with a warning that says why.
  * Output port 1: the refined centre points (one vertex each; every sample's with
  * EstimateAllCenters on) with arrays Width, Height, InitialRadius, CoarseRadius,
  * CoarseWidth, Normals, Tangent, Selected, CoarseConverged, SourceSampleId, CurveId
@@ -30,6 +34,9 @@
  * By default (EstimateAllCenters off) refined(s) is computed only where the pruning
  * needs it: port 0 is the thesis's, bit for bit, in 35-70% of the time of a centre for
  * every sample (10^6 samples in ~4 s on two cores at noise 0.005).
+ *
+ * @warning A numeric parameter set to NaN or an infinity is refused (an error, the value
+ * unchanged); a finite value outside its range is clamped.
  */
 #ifndef vtkNoisyCurveReconstruction_h
 #define vtkNoisyCurveReconstruction_h

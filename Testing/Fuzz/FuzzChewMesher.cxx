@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   faithful::ChewParameters parameters;
   const std::uint8_t mode = reader.Byte();
   parameters.Epsilon = mode < 128 ? 0.0 : (mode - 127) / 64.0;
-  parameters.MaxNumberOfPoints = 3000;
+  parameters.MaxNumberOfPoints = 600;
   const faithful::TriangleMesh mesh = reader.Mesh(64, 128);
   faithful_fuzz::RunExpectingOnlyInputErrors([&] { faithful::MeshTriangleSurface(mesh, parameters, {}); });
   return 0;

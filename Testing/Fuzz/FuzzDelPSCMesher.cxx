@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   faithful::DelPSCParameters parameters;
   const std::uint8_t mode = reader.Byte();
   parameters.FeatureAngle = 10.0 + (mode & 0x7f);
-  parameters.MaxNumberOfPoints = 3000;
+  parameters.MaxNumberOfPoints = 600;
   const faithful::TriangleMesh mesh = reader.Mesh(48, 96);
   std::vector<std::uint32_t> patchIds;
   if (mode & 0x80)

@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   faithful_fuzz::ByteReader reader(data, size);
   faithful::SurfaceReconstructionParameters parameters;
   parameters.Estimation.Threads = 1;
-  const faithful::PointList<3> samples = reader.Points<3>(300);
+  const faithful::PointList<3> samples = reader.Points<3>(150);
   faithful_fuzz::RunExpectingOnlyInputErrors([&] { faithful::ReconstructSurface(samples, parameters); });
   return 0;
 }

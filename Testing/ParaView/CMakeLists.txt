@@ -33,7 +33,13 @@ add_test(NAME ParaView.PluginCocone
           "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_cocone.py"
           "$<TARGET_FILE:FaithfulPlugin>" "${FAITHFUL_TEST_DATA_DIR}/kitten.xyz"
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-set_tests_properties(ParaView.PluginCurves ParaView.PluginLipschitz ParaView.PluginDelPSC ParaView.PluginCocone PROPERTIES
+add_test(NAME ParaView.PluginDomains
+  COMMAND "${FAITHFUL_PVBATCH_EXECUTABLE}"
+          "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_domains.py"
+          "$<TARGET_FILE:FaithfulPlugin>"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties(ParaView.PluginCurves ParaView.PluginLipschitz ParaView.PluginDelPSC ParaView.PluginCocone
+  ParaView.PluginDomains PROPERTIES
   TIMEOUT 300
   LABELS "ParaView"
   # Debian's pvbatch initialises Open MPI (one rank, no mpiexec); tests run as root,
