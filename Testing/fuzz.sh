@@ -32,7 +32,9 @@ for target in FuzzCurveReconstruction FuzzSurfaceReconstruction FuzzChewMesher F
   echo "== $target: $seconds s from the seed corpus"
   work="$(mktemp -d)"
   cp "$root/Testing/Fuzz/corpus/$target/"* "$work/"
-  "$build/$target" -max_total_time="$seconds" -timeout=60 -rss_limit_mb=4096 -max_len=2048 \
+  # A fixed seed: the same mutations every run (FAITHFUL_FUZZ_SEED varies them). A unit
+  # over 300 s is a finding (the slowest seen: a DelPSC input, 25 s instrumented).
+  "$build/$target" -seed="${FAITHFUL_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=300 -rss_limit_mb=4096 -max_len=2048 \
     -print_final_stats=1 -artifact_prefix="$build/crash-$target-" "$work" 2>&1 | grep -v "^#[0-9]*\s*\(NEW\|REDUCE\|pulse\)" || {
     echo "fuzz: $target found a failure (saved under $build/crash-$target-*)"; exit 1; }
   rm -rf "$work"

@@ -17,4 +17,9 @@ cmake --build "$build" -j "$(nproc)" --target FaithfulCoreTests FaithfulFiltersC
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$build"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$(nproc)" -R '^(Core|Filters)\.' ${FAITHFUL_CTEST_ARGS:-}
+# The three scaling tests of over 80 s instrumented (10^5-10^6 samples: the code paths of
+# the smaller tests, at sizes) run in the uninstrumented legs only; the instrumented
+# leg takes about 12 minutes of tests on two cores (measured 2026-12-21).
+slow='VertexErrorDecreasesWithN|RefinedCylinderIsTheShortestNearby|ClosedExtractionSplitsChordsUpToTwoUnits'
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$(nproc)" -R '^(Core|Filters)\.' -E "$slow" \
+  ${FAITHFUL_CTEST_ARGS:-}

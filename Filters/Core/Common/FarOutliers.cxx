@@ -33,7 +33,9 @@ std::vector<std::uint32_t> FindFarOutliers(const PointList<D>& points, double ra
   {
     radius[i] = { (points[i] - median).cwiseAbs().maxCoeff(), static_cast<std::uint32_t>(i) };
   }
-  std::sort(radius.begin(), radius.end());
+  // Only the upper half is scanned: sorted after the median is put in place.
+  std::nth_element(radius.begin(), radius.begin() + n / 2, radius.end());
+  std::sort(radius.begin() + n / 2, radius.end());
   const double medianRadius = radius[n / 2].first;
   if (!(medianRadius > 0.0) || !std::isfinite(medianRadius))
   {
