@@ -45,3 +45,5 @@ set_tests_properties(ParaView.PluginCurves ParaView.PluginLipschitz ParaView.Plu
   # Debian's pvbatch initialises Open MPI (one rank, no mpiexec); tests run as root,
   # which Open MPI refuses unless both variables are set.
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+set_property(TEST ParaView.PluginDomains APPEND PROPERTY ENVIRONMENT
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${FAITHFUL_PYTHON_PACKAGE_DIR}")

@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """FaithfulPlugin in pvbatch: every numeric property's range domain in the XML equals the
-filter's own clamp range (Get<Name>MinValue / Get<Name>MaxValue; an XML domain without a
-maximum stands for the filter's unbounded one), and the filter refuses NaN for it (an
-error, the value unchanged).
+filter's own clamp range (Get<Name>MinValue / Get<Name>MaxValue of the class the proxy
+makes, from the `faithful` package; an XML domain without a maximum stands for the
+filter's unbounded one), and the filter refuses NaN for it (an error, the value unchanged).
 
-    pvbatch test_plugin_domains.py /path/to/FaithfulPlugin.so
+    PYTHONPATH=<build>/lib/python3/dist-packages pvbatch test_plugin_domains.py /path/to/FaithfulPlugin.so
 """
 import math
 import os
@@ -18,15 +18,16 @@ PROXIES = ("NoisyCurveReconstruction", "CoconeNoisySurface", "DelPSCMesher", "Li
 
 
 def main(argv):
-    namespace = {}
-    load_plugin(argv, namespace, PROXIES)
-    from paraview import servermanager
     from paraview.simple import Sphere
     from vtkmodules.vtkCommonCore import vtkObject
+
+    namespace = globals()
+    load_plugin(argv, namespace, PROXIES)
     compared = 0
+    import faithful  # the same classes, wrapped for Python (the proxy's object is not)
     for name in PROXIES:
         proxy = namespace[name](Input=Sphere()) if name not in ("LipschitzChewImplicitMesher",) else namespace[name]()
-        vtk_object = proxy.GetClientSideObject()
+        vtk_object = getattr(faithful, proxy.GetClientSideObject().GetClassName())()
         iterator = proxy.SMProxy.NewPropertyIterator()
         iterator.Begin()
         while not iterator.IsAtEnd():

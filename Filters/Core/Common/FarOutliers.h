@@ -34,4 +34,35 @@ std::string FarOutlierWarning(std::size_t count, std::size_t total, double ratio
 template <int D>
 PointList<D> WithoutFarOutliers(
   const PointList<D>& points, const std::vector<std::uint32_t>& far, std::vector<std::uint32_t>& kept);
+
+/// What both reconstructions do first: an InputError for non-finite coordinates, then
+/// `run` (the pipeline) on the samples without their far outliers, its result's
+/// CenterSample mapped back to the input's indices, FarOutliers set and the warning
+/// first. kept receives the input index of each sample run saw (empty when none is far).
+template <int D, class Run>
+auto RunWithoutFarOutliers(const PointList<D>& samples, double ratio, std::vector<std::uint32_t>& kept, const Run& run)
+  -> decltype(run(samples))
+{
+  for (const Vec<D>& p : samples)
+  {
+    if (!p.allFinite())
+    {
+      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
+    }
+  }
+  kept.clear();
+  const std::vector<std::uint32_t> far = FindFarOutliers(samples, ratio);
+  if (far.empty())
+  {
+    return run(samples);
+  }
+  auto result = run(WithoutFarOutliers(samples, far, kept));
+  for (std::uint32_t& sample : result.CenterSample)
+  {
+    sample = kept[sample];
+  }
+  result.FarOutliers = far;
+  result.Warnings.insert(result.Warnings.begin(), FarOutlierWarning(far.size(), samples.size(), ratio));
+  return result;
+}
 } // namespace faithful

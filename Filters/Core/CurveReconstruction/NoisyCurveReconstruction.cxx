@@ -511,32 +511,18 @@ CurveReconstructionResult ReconstructNearSamples(const PointList<2>& samples,
 CurveReconstructionResult ReconstructCurves(const PointList<2>& samples,
   const CurveReconstructionParameters& parameters, const ProgressCallback& progress)
 {
-  for (const Vec2& p : samples)
-  {
-    if (!p.allFinite())
-    {
-      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
-    }
-  }
-  const std::vector<std::uint32_t> far = FindFarOutliers(samples, parameters.FarOutlierRatio);
-  if (far.empty())
-  {
-    return ReconstructNearSamples(samples, parameters, progress);
-  }
   std::vector<std::uint32_t> kept;
-  CurveReconstructionResult result = ReconstructNearSamples(WithoutFarOutliers(samples, far, kept), parameters, progress);
-  for (std::uint32_t& sample : result.CenterSample)
+  CurveReconstructionResult result = RunWithoutFarOutliers(samples, parameters.FarOutlierRatio, kept,
+    [&](const PointList<2>& near) { return ReconstructNearSamples(near, parameters, progress); });
+  if (!kept.empty())
   {
-    sample = kept[sample];
+    std::vector<std::uint32_t> owner(samples.size(), CurveReconstructionResult::NoOwner);
+    for (std::size_t i = 0; i < result.SampleOwner.size(); ++i)
+    {
+      owner[kept[i]] = kept[result.SampleOwner[i]];
+    }
+    result.SampleOwner = std::move(owner);
   }
-  std::vector<std::uint32_t> owner(samples.size(), CurveReconstructionResult::NoOwner);
-  for (std::size_t i = 0; i < result.SampleOwner.size(); ++i)
-  {
-    owner[kept[i]] = kept[result.SampleOwner[i]];
-  }
-  result.SampleOwner = std::move(owner);
-  result.FarOutliers = far;
-  result.Warnings.insert(result.Warnings.begin(), FarOutlierWarning(far.size(), samples.size(), parameters.FarOutlierRatio));
   return result;
 }
 } // namespace faithful

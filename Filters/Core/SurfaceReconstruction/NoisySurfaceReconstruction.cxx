@@ -1024,27 +1024,8 @@ SurfaceReconstructionResult ReconstructNearSamples(const PointList<3>& samples,
 SurfaceReconstructionResult ReconstructSurface(const PointList<3>& samples,
   const SurfaceReconstructionParameters& parameters, const ProgressCallback& progress)
 {
-  for (const Vec3& p : samples)
-  {
-    if (!p.allFinite())
-    {
-      throw InputError{ "the samples have non-finite coordinates (NaN or Inf)" };
-    }
-  }
-  const std::vector<std::uint32_t> far = FindFarOutliers(samples, parameters.FarOutlierRatio);
-  if (far.empty())
-  {
-    return ReconstructNearSamples(samples, parameters, progress);
-  }
   std::vector<std::uint32_t> kept;
-  SurfaceReconstructionResult result =
-    ReconstructNearSamples(WithoutFarOutliers(samples, far, kept), parameters, progress);
-  for (std::uint32_t& sample : result.CenterSample)
-  {
-    sample = kept[sample];
-  }
-  result.FarOutliers = far;
-  result.Warnings.insert(result.Warnings.begin(), FarOutlierWarning(far.size(), samples.size(), parameters.FarOutlierRatio));
-  return result;
+  return RunWithoutFarOutliers(samples, parameters.FarOutlierRatio, kept,
+    [&](const PointList<3>& near) { return ReconstructNearSamples(near, parameters, progress); });
 }
 } // namespace faithful
