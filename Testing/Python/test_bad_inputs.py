@@ -177,14 +177,16 @@ def run(case):
     return outcome, seconds, problems, messages
 
 
+def samples(points, **kw):
+    """A case's setup: the points as the filter's input."""
+    return lambda f: f.SetInputData(polydata(points, **kw))
+
+
 def curve_cases():
     F = vtkNoisyCurveReconstruction
     base = circle_samples()
     region = bounds_of(base)
     cases = []
-
-    def samples(points, **kw):
-        return lambda f: f.SetInputData(polydata(points, **kw))
     add = lambda what, setup, region=region: cases.append(Case(F, what, setup, region))
     add("no input points", samples([]))
     add("one point", samples([(0, 0, 0)]))
@@ -246,9 +248,6 @@ def cocone_cases():
     base = sphere_samples()
     region = bounds_of(base)
     cases = []
-
-    def samples(points, **kw):
-        return lambda f: f.SetInputData(polydata(points, **kw))
     add = lambda what, setup, region=region: cases.append(Case(F, what, setup, region))
     add("no input points", samples([]))
     add("three points", samples(base[:3]))
