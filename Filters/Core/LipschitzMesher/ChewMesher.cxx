@@ -383,8 +383,8 @@ ChewResult MeshSurface(const SurfaceDescription& surface, EpsilonAndCertificate&
   }
 
   // Chew's refinement loop; bounded by the point cap and by a work bound from the area
-  // and ε (a surface of area A has about A / (2.6 ε²) vertices when every facet's ball is
-  // under ε: measured 2.2-3.0 on spheres, tori and the bunny), and abortable.
+  // and ε: 20 times the progress's estimate A / (2.6 ε²) of the vertex count (the unit
+  // sphere at ε = 0.05 ends with 1.7 times that estimate), and abortable.
   const double expected = std::max(1.0, surface.Area / (2.6 * squaredEpsilon));
   const double workBound = std::max(1000.0, 20.0 * expected);
   std::size_t vertices = engine.GetTriangulation().number_of_vertices();
