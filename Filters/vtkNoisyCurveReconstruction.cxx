@@ -197,6 +197,7 @@ int vtkNoisyCurveReconstruction::RequestData(
   parameters.EstimateAllCenters = this->EstimateAllCenters;
   parameters.PruningExponent = this->PruningExponent;
   parameters.FeatureSizeIterations = this->FeatureSizeIterations;
+  parameters.FarOutlierRatio = 0.0; // done above, in 3D: the projection has none left
 
   faithful::CurveReconstructionResult result;
   if (!faithful::vtk::RunCore(this, [&] {
@@ -296,7 +297,7 @@ int vtkNoisyCurveReconstruction::RequestData(
     AddFieldValue(output, "NotConverged", static_cast<double>(result.NotConverged));
     AddFieldValue(output, "Junctions", static_cast<double>(result.Graph.Junctions));
     AddFieldValue(output, "OpenChains", static_cast<double>(result.Graph.OpenChains));
-    AddFieldValue(output, "FarOutliers", static_cast<double>(far.size() + result.FarOutliers.size()));
+    AddFieldValue(output, "FarOutliers", static_cast<double>(far.size()));
   }
   if (result.Curves.empty())
   {
